@@ -1,0 +1,131 @@
+#include "app/cli/hull_figure.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "solver/geometry/slicing.hpp"
+
+namespace ssfsrvm::app {
+
+using namespace geometry;
+
+namespace {
+
+render::TriangleMesh soup(const TriMesh& m, const FloatingPosition& pos, render::Rgba colour, std::string name) {
+  render::TriangleMesh out;
+  out.name = std::move(name);
+  out.colour = colour;
+  out.xyz.reserve(m.triangles.size() * 9);
+  for (const auto& t : m.triangles)
+    for (auto i : t) {
+      const Vec3 p = pos.toEarth(m.vertices[i]);
+      out.xyz.insert(out.xyz.end(), {float(p.x()), float(p.y()), float(p.z())});
+    }
+  return out;
+}
+
+// The waterline: the cut of the earth-frame hull with z = 0, found by slicing with x and z swapped.
+std::vector<Contour> waterlines(const TriMesh& earth) {
+  TriMesh swapped = earth;
+  for (auto& v : swapped.vertices) v = Vec3(v.z(), v.y(), v.x());
+  return sliceMesh(swapped, 0.0);  // points are (y, x)
+}
+
+}  // namespace
+
+render::HullFigure hullFigure(const TriMesh& hull, const cases::HullReport& r, int panels) {
+  render::HullFigure f;
+  const auto& h = r.hydrostatics;
+  const FloatingPosition& pos = r.position;
+  f.title = fmt::format("{}  -  draft {:.3f} m, heel {:.1f} deg, trim {:.2f} deg", r.hull_name, pos.draft,
+                        pos.heel * 180 / M_PI, pos.trim * 180 / M_PI);
+  f.meshes.push_back(soup(hull, pos, {0.74f, 0.75f, 0.78f, 1.f}, "hull"));
+  for (const auto& k : r.keels) f.meshes.push_back(soup(bilgeKeelMesh(k), pos, {0.85f, 0.33f, 0.10f, 1.f}, "bilge keel"));
+
+  const TriMesh earth = toEarth(hull, pos);
+  const Box3 box = earth.bounds();
+  {  // translucent water plane around the hull
+    const float x0 = float(box.lo.x() - 0.08 * box.size().x()), x1 = float(box.hi.x() + 0.08 * box.size().x());
+    const float y = float(0.9 * std::max(box.size().y(), 0.2 * box.size().x()));
+    render::TriangleMesh water;
+    water.name = "water";
+    water.colour = {0.25f, 0.55f, 0.85f, 0.22f};
+    water.lit = false;
+    water.xyz = {x0, -y, 0, x1, -y, 0, x1, y, 0, x0, -y, 0, x1, y, 0, x0, y, 0};
+    f.meshes.push_back(water);
+  }
+  for (const auto& wl : waterlines(earth)) {
+    render::Polyline3 line;
+    line.name = "waterline";
+    line.colour = {0.05f, 0.35f, 0.75f, 1.f};
+    line.width = 2.5f;
+    line.closed = wl.closed;
+    for (const auto& p : wl.points) line.xyz.insert(line.xyz.end(), {float(p.y()), float(p.x()), 0.f});
+    f.lines.push_back(line);
+  }
+  for (std::size_t i = 0; i < r.stations.size(); ++i) {
+    const auto& st = r.stations[i];
+    render::StationPlane plane;
+    plane.x = float(st.x);
+    plane.y_min = float(box.lo.y() - 0.1 * box.size().y());
+    plane.y_max = float(box.hi.y() + 0.1 * box.size().y());
+    plane.z_min = float(box.lo.z() - 0.05 * box.size().z());
+    plane.z_max = float(box.hi.z() + 0.05 * box.size().z());
+    if (i % std::max<std::size_t>(1, r.stations.size() / 6) == 0) plane.label = fmt::format("{}", i);
+    f.stations.push_back(plane);
+    for (const auto& loop : st.loops) {
+      render::Polyline3 line;
+      line.name = "station";
+      line.colour = {0.08f, 0.30f, 0.35f, 1.f};
+      line.width = 1.5f;
+      line.closed = loop.closed;
+      for (const auto& p : loop.points) line.xyz.insert(line.xyz.end(), {float(st.x), float(p.x()), float(p.y())});
+      f.lines.push_back(line);
+    }
+  }
+  // A few contours spread over the hull, midships among them.
+  const int n = static_cast<int>(r.stations.size());
+  std::vector<int> picks;
+  for (int k = 0; k < std::min(panels, n); ++k) {
+    const int i = panels > 1 ? static_cast<int>(std::lround((n - 1) * (0.08 + 0.84 * k / double(panels - 1)))) : n / 2;
+    if (picks.empty() || picks.back() != i) picks.push_back(i);
+  }
+  for (int i : picks) {
+    const auto& st = r.stations[i];
+    render::SectionPanel panel;
+    panel.title = fmt::format("St {}  x = {:.3f} m", i, st.x);
+    for (const auto& loop : st.loops) {
+      render::Polyline2 c;
+      c.colour = {0.10f, 0.12f, 0.16f, 1.f};
+      c.closed = loop.closed;
+      for (const auto& p : loop.points) c.xy.insert(c.xy.end(), {float(p.x()), float(p.y())});
+      panel.curves.push_back(std::move(c));
+    }
+    panel.waterline_z = 0.f;
+    f.sections.push_back(std::move(panel));
+  }
+  const double length = h.waterline_length, beam = h.waterline_beam;
+  f.info_lines = {
+      fmt::format("Volume\t{:.5g} m^3", h.volume),
+      fmt::format("Displacement\t{:.5g} kg", r.rho * h.volume),
+      fmt::format("Lwl x Bwl\t{:.4g} x {:.4g} m", length, beam),
+      fmt::format("Draft\t{:.4g} m", pos.draft),
+      fmt::format("Cb\t{:.3f}", h.volume / (length * beam * (pos.draft - hull.bounds().lo.z()))),
+      fmt::format("LCB\t{:.4g} m", h.centre_of_buoyancy.x()),
+      fmt::format("KB\t{:.4g} m", h.kb),
+      fmt::format("BM\t{:.4g} m", h.bm_transverse),
+      fmt::format("KG\t{:.4g} m", r.kg),
+      fmt::format("GM\t{:.4g} m", r.gm),
+      fmt::format("Waterplane\t{:.4g} m^2", h.waterplane_area),
+      fmt::format("Wetted area\t{:.4g} m^2", h.wetted_area),
+      "",
+      fmt::format("Stations\t{}", r.stations.size()),
+      fmt::format("Bilge keels\t{}", r.keels.empty() ? std::string("none")
+                                                     : fmt::format("{} x 2, span {:.3g} m", r.keels.size(),
+                                                                   r.keels[0].spec.span)),
+      "Axes: x forward, y port, z up; sections seen from ahead",
+  };
+  return f;
+}
+
+}  // namespace ssfsrvm::app

@@ -1,0 +1,149 @@
+#include "app/cli/hull_options.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <iostream>
+#include <sstream>
+
+#include "solver/common/error.hpp"
+#include "solver/geometry/default_hull.hpp"
+
+namespace ssfsrvm::app {
+
+void addHullOptions(CLI::App& cmd, HullOptions& o) {
+  cmd.add_option("--hull", o.hull,
+                 "Hull mesh (STL, OBJ, PLY, ... and the same .gz); default: the embedded default hull");
+  cmd.add_option("--unit", o.unit, "Length unit of the mesh: m, cm, mm, ft, in")->capture_default_str();
+  cmd.add_option("--scale", o.scale, "Extra scale factor applied after the unit (e.g. 1/scale ratio)")
+      ->capture_default_str();
+  cmd.add_option("--forward", o.forward, "Mesh axis pointing to the bow: +x -x +y -y +z -z")->capture_default_str();
+  cmd.add_option("--up", o.up, "Mesh axis pointing up")->capture_default_str();
+  cmd.add_option("--offset", o.offset, "Translation x,y,z (m) after scaling, e.g. to put the baseline at z = 0")
+      ->delimiter(',')
+      ->expected(3);
+  cmd.add_option("--mirror", o.mirror, "Mirror a half hull about y = 0: auto, yes, no")
+      ->check(CLI::IsMember({"auto", "yes", "no"}))
+      ->capture_default_str();
+  cmd.add_option("--bilge-keel", o.bilge_keels,
+                 "Bilge keels on both sides: x_start,x_end,span,thickness[,girth_fraction] in m "
+                 "(girth 0 keel .. 1 waterline; omitted: the turn of the bilge). Repeatable");
+  cmd.add_flag("--no-bilge-keels", o.no_bilge_keels, "Drop the bilge keels of the default hull");
+}
+
+void addConditionOptions(CLI::App& cmd, ConditionOptions& o) {
+  cmd.add_option("--draft", o.draft, "Draft above the baseline at the reference x (m)");
+  cmd.add_option("--mass", o.mass, "Mass (kg): solve the equilibrium draft and trim instead of --draft");
+  cmd.add_option("--lcg", o.lcg, "x of the centre of gravity (m, hull frame); default: LCB");
+  cmd.add_option("--tcg", o.tcg, "y of the centre of gravity (m, to port)");
+  cmd.add_option("--kg", o.kg, "Height of the centre of gravity above the baseline (m)");
+  cmd.add_option("--heel", o.heel_deg, "Heel (deg, positive starboard down)");
+  cmd.add_option("--trim", o.trim_deg, "Trim (deg, positive bow down)");
+  cmd.add_option("--x-ref", o.x_ref, "x about which the hull heels and trims, where the draft is measured (m)");
+  cmd.add_option("--rho", o.rho, "Water density (kg/m^3)")->capture_default_str();
+}
+
+namespace {
+
+geometry::BilgeKeelSpec parseKeel(const std::string& text, double design_draft) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      std::size_t used = 0;
+      v.push_back(std::stod(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw InputError("--bilge-keel", fmt::format("'{}' is not a number in '{}'", item, text));
+    }
+  }
+  if (v.size() != 4 && v.size() != 5)
+    throw InputError("--bilge-keel",
+                     fmt::format("'{}' needs x_start,x_end,span,thickness[,girth_fraction]", text));
+  geometry::BilgeKeelSpec k;
+  k.x_start = v[0];
+  k.x_end = v[1];
+  k.span = v[2];
+  k.thickness = v[3];
+  if (v.size() == 5) k.girth_fraction = v[4];
+  k.design_draft = design_draft;
+  return k;
+}
+
+}  // namespace
+
+ResolvedHull resolveHull(const HullOptions& h, const ConditionOptions& c) {
+  ResolvedHull r;
+  double design_draft = 0;
+  if (h.hull.empty()) {
+    geometry::DefaultHull def = geometry::makeDefaultHull();
+    r.is_default = true;
+    design_draft = def.design_draft;
+    r.loaded = geometry::importMesh(std::move(def.mesh), {});
+    r.loaded.mesh.name = "default frigate-like hull";
+    if (!h.no_bilge_keels) r.keels = def.keels;
+    r.condition.draft = def.design_draft;
+    r.condition.kg = def.kg;
+  } else {
+    geometry::ImportOptions io;
+    io.scale = geometry::unitScale(h.unit) * h.scale;
+    io.forward = h.forward;
+    io.up = h.up;
+    if (h.offset.size() == 3) io.offset = geometry::Vec3(h.offset[0], h.offset[1], h.offset[2]);
+    io.mirror = h.mirror == "yes" ? geometry::Mirror::Always
+                : h.mirror == "no" ? geometry::Mirror::Never
+                                   : geometry::Mirror::Auto;
+    r.loaded = geometry::loadHull(h.hull, io);
+  }
+  for (const auto& w : r.loaded.report.warnings) std::cerr << "warning: " << w << "\n";
+
+  if (c.draft) { r.condition.draft = c.draft; }
+  if (c.mass) { r.condition.mass = c.mass; r.condition.draft.reset(); }
+  if (c.kg) r.condition.kg = *c.kg;
+  r.condition.lcg = c.lcg;
+  r.condition.tcg = c.tcg;
+  r.condition.heel = c.heel_deg * M_PI / 180.0;
+  r.condition.trim = c.trim_deg * M_PI / 180.0;
+  r.condition.x_ref = c.x_ref;
+  r.condition.rho = c.rho;
+  if (r.condition.draft) design_draft = *r.condition.draft;
+  for (const auto& k : h.bilge_keels) {
+    if (design_draft <= 0)
+      throw InputError("--bilge-keel", "the keels' girth is measured to the waterline: give --draft as well");
+    r.keels.push_back(parseKeel(k, design_draft));
+  }
+  return r;
+}
+
+std::vector<double> parseHeels(const std::string& spec) {
+  std::vector<double> out;
+  auto num = [&](const std::string& s) {
+    try {
+      std::size_t used = 0;
+      const double v = std::stod(s, &used);
+      if (used != s.size()) throw std::invalid_argument(s);
+      return v;
+    } catch (const std::exception&) {
+      throw InputError("--gz", fmt::format("'{}' is not a number (use a:step:b or a,b,c in degrees)", s));
+    }
+  };
+  if (spec.find(':') != std::string::npos) {
+    std::stringstream ss(spec);
+    std::string a, st, b;
+    std::getline(ss, a, ':');
+    std::getline(ss, st, ':');
+    std::getline(ss, b, ':');
+    const double lo = num(a), step = num(st), hi = num(b);
+    if (!(step > 0) || hi < lo) throw InputError("--gz", fmt::format("'{}' is not a range a:step:b", spec));
+    for (int k = 0; lo + k * step <= hi + 1e-9 * step; ++k) out.push_back((lo + k * step) * M_PI / 180.0);
+  } else {
+    std::stringstream ss(spec);
+    std::string item;
+    while (std::getline(ss, item, ',')) out.push_back(num(item) * M_PI / 180.0);
+  }
+  for (double h : out)
+    if (std::abs(h) >= M_PI / 2) throw InputError("--gz", "heel angles must lie within (-90, 90) degrees");
+  return out;
+}
+
+}  // namespace ssfsrvm::app

@@ -1,0 +1,9 @@
+# The command line as users run it: exit codes and messages for good and bad input.
+set(SSFSRVM_EXE $<TARGET_FILE:ssfsrvm>)
+add_test(NAME cli_bad_inputs
+  COMMAND ${CMAKE_COMMAND} -DEXE=${SSFSRVM_EXE} -DDATA=${SSFSRVM_SHARED_DATA} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_inputs.cmake)
+add_test(NAME cli_commands
+  COMMAND ${CMAKE_COMMAND} -DEXE=${SSFSRVM_EXE} -DDATA=${SSFSRVM_SHARED_DATA} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_ok
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_commands.cmake)
+set_tests_properties(cli_commands PROPERTIES ENVIRONMENT "DISPLAY=")

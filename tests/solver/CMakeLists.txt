@@ -1,0 +1,29 @@
+set(SOLVER_TEST_LIBS ssfsrvm_solver)
+ssfsrvm_add_gtest(test_solver_geometry
+  SOURCES
+    geometry/test_mesh.cpp
+    geometry/test_mesh_io.cpp
+    geometry/test_slicing.cpp
+    geometry/test_hydrostatics.cpp
+    geometry/test_bilge_keel.cpp
+    geometry/test_default_hull.cpp
+  LIBS ${SOLVER_TEST_LIBS})
+target_include_directories(test_solver_geometry PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+
+# Hydrostatics of the public hull meshes against their documented particulars.
+ssfsrvm_add_gtest(test_solver_shared_hulls
+  SOURCES geometry/test_shared_hulls.cpp
+  LIBS ${SOLVER_TEST_LIBS}
+  LABELS data)
+target_include_directories(test_solver_shared_hulls PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+
+ssfsrvm_add_gtest(test_solver_cases
+  SOURCES cases/test_hull_report.cpp
+  LIBS ${SOLVER_TEST_LIBS})
+target_include_directories(test_solver_cases PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+
+# The solver library must stay free of GL, ImGui and GLFW: check what its link interface pulls in.
+add_executable(solver_link_probe link_probe.cpp)
+target_link_libraries(solver_link_probe PRIVATE ssfsrvm_solver)
+add_test(NAME solver_links_no_graphics
+  COMMAND ${CMAKE_COMMAND} -DPROBE=$<TARGET_FILE:solver_link_probe> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_graphics.cmake)
