@@ -18,3 +18,10 @@ target_include_directories(ssfsrvm_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ssfsrvm_solver
   PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE assimp::assimp ZLIB::ZLIB ssfsrvm_warnings)
+
+# Layers that keep their own source lists (each adds to ssfsrvm_solver with target_sources).
+foreach(layer section fast ship analysis)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()

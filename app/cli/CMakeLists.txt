@@ -7,6 +7,9 @@ add_executable(ssfsrvm
   commands.cpp
   report_command.cpp
   render_command.cpp
+  section_command.cpp
+  analyze_command.cpp
+  ikeda_command.cpp
 )
 target_include_directories(ssfsrvm PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(ssfsrvm PRIVATE ssfsrvm_solver ssfsrvm_render_offscreen CLI11::CLI11 ssfsrvm_warnings)

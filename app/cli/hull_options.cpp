@@ -97,6 +97,7 @@ ResolvedHull resolveHull(const HullOptions& h, const ConditionOptions& c) {
   }
   for (const auto& w : r.loaded.report.warnings) std::cerr << "warning: " << w << "\n";
 
+  if (c.draft && c.mass) throw InputError("--draft/--mass", "give the draft or the mass, not both");
   if (c.draft) { r.condition.draft = c.draft; }
   if (c.mass) { r.condition.mass = c.mass; r.condition.draft.reset(); }
   if (c.kg) r.condition.kg = *c.kg;

@@ -16,6 +16,9 @@ int main(int argc, char** argv) {
   ssfsrvm::app::addHydrostaticsCommand(app, run);
   ssfsrvm::app::addSliceCommand(app, run);
   ssfsrvm::app::addRenderCommand(app, run);
+  ssfsrvm::app::addSectionCommand(app, run);
+  ssfsrvm::app::addAnalyzeCommand(app, run);
+  ssfsrvm::app::addIkedaCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

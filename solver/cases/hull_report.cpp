@@ -28,8 +28,8 @@ HullReport makeHullReport(const TriMesh& hull, const MeshReport& mesh_report, co
   if (c.draft && c.mass) throw InputError("--draft/--mass", "give the draft or the mass, not both");
   if (c.draft) {
     if (!(*c.draft > box.lo.z()))
-      throw InputError("--draft", fmt::format("{} m lies below the lowest point of the hull (z = {:.4g} m): the "
-                                              "hull does not reach below the waterline",
+      throw InputError(hull.name, fmt::format("at --draft {} m the hull does not reach below the waterline (its "
+                                              "lowest point is at z = {:.4g} m)",
                                               *c.draft, box.lo.z()));
     pos.draft = *c.draft;
   } else if (c.mass) {

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fmt/format.h>
 #include <fstream>
+#include <unordered_map>
 
 #include "solver/common/error.hpp"
 
@@ -37,6 +38,23 @@ Vec3 axisVector(const std::string& name, const char* option) {
     }
   }
   throw InputError(option, fmt::format("'{}' is not an axis (use one of +x -x +y -y +z -z)", name));
+}
+
+bool openAlongCentrePlane(const TriMesh& mesh, double seam) {
+  std::unordered_map<std::uint64_t, int> use;
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t a = t[k], b = t[(k + 1) % 3];
+      if (a > b) std::swap(a, b);
+      ++use[(static_cast<std::uint64_t>(a) << 32) | b];
+    }
+  for (const auto& [key, n] : use) {
+    if (n != 1) continue;
+    const Vec3& a = mesh.vertices[key >> 32];
+    const Vec3& b = mesh.vertices[key & 0xffffffffu];
+    if (std::abs(a.y()) <= seam && std::abs(b.y()) <= seam) return true;
+  }
+  return false;
 }
 
 std::string lowerExtension(const std::filesystem::path& p) {
@@ -92,14 +110,15 @@ LoadedHull importMesh(TriMesh mesh, const ImportOptions& options) {
   const MeshReport pre = checkMesh(mesh);  // throws for empty / NaN before anything else
   const double diag = pre.bounds.diagonal();
   const double seam = 1e-6 * diag;
-  bool mirror = options.mirror == Mirror::Always;
-  if (options.mirror == Mirror::Auto) {
-    const bool one_side = pre.bounds.lo.y() >= -seam || pre.bounds.hi.y() <= seam;
-    const double width = pre.bounds.hi.y() - pre.bounds.lo.y();
-    mirror = one_side && width > 10 * seam;
-  }
   weldVertices(mesh, 1e-9 * diag);
   const std::size_t degenerate = removeDegenerateTriangles(mesh);
+  bool mirror = options.mirror == Mirror::Always;
+  if (options.mirror == Mirror::Auto) {
+    // A half hull lies on one side of the centre plane and is open along it; a closed body that
+    // merely sits at y >= 0 is not mirrored.
+    const bool one_side = pre.bounds.lo.y() >= -seam || pre.bounds.hi.y() <= seam;
+    mirror = one_side && openAlongCentrePlane(mesh, seam);
+  }
   if (mirror) mirrorAboutCentrePlane(mesh, seam);
   const std::size_t flipped = orientOutward(mesh);
   out.report = checkMesh(mesh);

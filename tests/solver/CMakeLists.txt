@@ -27,3 +27,9 @@ add_executable(solver_link_probe link_probe.cpp)
 target_link_libraries(solver_link_probe PRIVATE ssfsrvm_solver)
 add_test(NAME solver_links_no_graphics
   COMMAND ${CMAKE_COMMAND} -DPROBE=$<TARGET_FILE:solver_link_probe> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_graphics.cmake)
+
+foreach(layer section fast ship analysis)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
