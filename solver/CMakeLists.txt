@@ -13,11 +13,13 @@ add_library(ssfsrvm_solver
   geometry/default_hull.cpp
   geometry/shapes.cpp
   cases/hull_report.cpp
+  cases/params.cpp
+  cases/hull_input.cpp
 )
 target_include_directories(ssfsrvm_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ssfsrvm_solver
   PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
-  PRIVATE assimp::assimp ZLIB::ZLIB ssfsrvm_warnings)
+  PRIVATE assimp::assimp ZLIB::ZLIB tomlplusplus::tomlplusplus ssfsrvm_warnings)
 
 # Layers that keep their own source lists (each adds to ssfsrvm_solver with target_sources).
 foreach(layer section fast ship analysis)

@@ -1,9 +1,13 @@
+# What both programs share: the hull and condition options (from the one parameter table) and
+# the conversion of solver results into the renderer's figure.
+add_library(ssfsrvm_app_common STATIC hull_options.cpp hull_figure.cpp)
+target_include_directories(ssfsrvm_app_common PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(ssfsrvm_app_common PUBLIC ssfsrvm_solver ssfsrvm_render CLI11::CLI11 PRIVATE ssfsrvm_warnings)
+
 # The command-line program. Headless: it renders through the off-screen context only and links no
 # libGL (graphics-stack note, pitfall 2).
 add_executable(ssfsrvm
   main.cpp
-  hull_options.cpp
-  hull_figure.cpp
   commands.cpp
   report_command.cpp
   render_command.cpp
@@ -11,5 +15,4 @@ add_executable(ssfsrvm
   analyze_command.cpp
   ikeda_command.cpp
 )
-target_include_directories(ssfsrvm PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(ssfsrvm PRIVATE ssfsrvm_solver ssfsrvm_render_offscreen CLI11::CLI11 ssfsrvm_warnings)
+target_link_libraries(ssfsrvm PRIVATE ssfsrvm_app_common ssfsrvm_render_offscreen ssfsrvm_warnings)

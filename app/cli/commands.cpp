@@ -12,7 +12,7 @@ namespace ssfsrvm::app {
 
 namespace {
 
-void printHydrostatics(const cases::HullReport& r, bool have_kg) {
+void printHydrostatics(const cases::HullReport& r) {
   const auto& h = r.hydrostatics;
   fmt::print("hull                 {}\n", r.hull_name);
   fmt::print("draft                {:10.5f} m   (at x = {:.4f} m; heel {:.3f} deg, trim {:.4f} deg)\n",
@@ -23,9 +23,9 @@ void printHydrostatics(const cases::HullReport& r, bool have_kg) {
   fmt::print("waterplane area      {:10.6g} m^2, LCF {:.5f} m\n", h.waterplane_area, h.centre_of_flotation.x());
   fmt::print("BM transverse        {:10.5f} m,  BM longitudinal {:.4f} m\n", h.bm_transverse, h.bm_longitudinal);
   fmt::print("KM transverse        {:10.5f} m\n", h.km_transverse);
-  if (have_kg) {
-    fmt::print("KG                   {:10.5f} m\n", r.kg);
-    fmt::print("GM                   {:10.5f} m\n", r.gm);
+  if (r.kg && r.gm) {
+    fmt::print("KG                   {:10.5f} m\n", *r.kg);
+    fmt::print("GM                   {:10.5f} m\n", *r.gm);
   } else {
     fmt::print("GM                   (give --kg)\n");
   }
@@ -44,11 +44,13 @@ void addHydrostaticsCommand(CLI::App& app, Runner& run) {
   static ConditionOptions cond;
   static std::string gz;
   static bool free_trim = false, json = false;
+  addCaseFile(*cmd, hull, cond);
   addHullOptions(*cmd, hull);
   addConditionOptions(*cmd, cond);
   cmd->add_option("--gz", gz, "GZ curve over heels in degrees: a:step:b or a,b,c");
   cmd->add_flag("--free-trim", free_trim, "Let the hull trim freely while heeling (GZ curve)");
   cmd->add_flag("--json", json, "Print JSON (keys volume_m3, lcb_m, kb_m, gm_m, ...)");
+  addSetOption(*cmd, hull, cond);
   cmd->callback([&run] {
     run = [] {
       const ResolvedHull r = resolveHull(hull, cond);
@@ -61,10 +63,9 @@ void addHydrostaticsCommand(CLI::App& app, Runner& run) {
       if (json) {
         auto j = cases::reportJson(rep);
         j.erase("stations");
-        if (!cond.kg && !r.is_default) j["kg_m"] = j["gm_m"] = j["gm_l_m"] = nullptr;  // no G given
         std::cout << j.dump(2) << "\n";
       } else {
-        printHydrostatics(rep, cond.kg.has_value() || r.is_default);
+        printHydrostatics(rep);
       }
       return 0;
     };
@@ -78,18 +79,19 @@ void addSliceCommand(CLI::App& app, Runner& run) {
   static int stations = 21;
   static std::string spacing = "uniform", out;
   static bool json = false;
+  addCaseFile(*cmd, hull, cond);
   addHullOptions(*cmd, hull);
   addConditionOptions(*cmd, cond);
-  cmd->add_option("--stations", stations, "Number of stations")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--stations", stations, "Number of stations")->check(CLI::Range(1, 2000))->capture_default_str();
   cmd->add_option("--spacing", spacing, "Station spacing: uniform or cosine")
       ->check(CLI::IsMember({"uniform", "cosine"}))
       ->capture_default_str();
   cmd->add_option("--out", out, "CSV of the contours (station, x, width, loop, closed, point, y, z)");
   cmd->add_flag("--json", json, "Print a JSON summary of the stations");
+  addSetOption(*cmd, hull, cond);
   cmd->callback([&run] {
     run = [] {
       ResolvedHull r = resolveHull(hull, cond);
-      if (!r.condition.kg) r.condition.kg = 0;
       cases::HullReportOptions opt;
       opt.condition = r.condition;
       opt.stations = stations;
@@ -112,6 +114,21 @@ void addSliceCommand(CLI::App& app, Runner& run) {
                      s.areaBelowSurface());
         }
       }
+      return 0;
+    };
+  });
+}
+
+void addCaseTemplateCommand(CLI::App& app, Runner& run) {
+  auto* cmd = app.add_subcommand("case-template", "Print a documented case file with every hull and condition key");
+  cmd->callback([&run] {
+    run = [] {
+      HullOptions hull;
+      ConditionOptions cond;
+      cases::ParamTable table;
+      cases::declareHullInput(table, hull, cond);
+      std::cout << "# SSFSRVM case file: every key with its meaning, unit and range; values are the defaults.\n"
+                << table.toToml();
       return 0;
     };
   });

@@ -10,6 +10,7 @@ using Runner = std::function<int()>;
 void addHydrostaticsCommand(CLI::App& app, Runner& run);
 void addSliceCommand(CLI::App& app, Runner& run);
 void addReportCommand(CLI::App& app, Runner& run);
+void addCaseTemplateCommand(CLI::App& app, Runner& run);
 void addRenderCommand(CLI::App& app, Runner& run);   // render_command.cpp
 void addAnalyzeCommand(CLI::App& app, Runner& run);  // analyze_command.cpp: roll-decay analysis of records
 void addIkedaCommand(CLI::App& app, Runner& run);    // ikeda_command.cpp: Ikeda's component roll damping

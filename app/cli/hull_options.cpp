@@ -1,6 +1,7 @@
 #include "app/cli/hull_options.hpp"
 
 #include <cmath>
+#include <deque>
 #include <fmt/format.h>
 #include <iostream>
 #include <sstream>
@@ -10,36 +11,75 @@
 
 namespace ssfsrvm::app {
 
+namespace {
+
+// Tables live as long as the program (commands are registered once, at start-up).
+cases::ParamTable& newTable() {
+  static std::deque<cases::ParamTable> tables;
+  return tables.emplace_back();
+}
+
+// Every parameter of `table` that has a flag becomes a CLI option that sets it through the table,
+// so that flags are checked (type, range, choices) exactly like case files.
+void addFlags(CLI::App& cmd, cases::ParamTable& table) {
+  for (const auto& p : table.params()) {
+    if (p.flag.empty()) continue;
+    std::string help = p.help + (p.unit.empty() ? "" : " [" + p.unit + "]");
+    if (!p.choices.empty()) {
+      std::string c;
+      for (const auto& x : p.choices) c += (c.empty() ? "" : ", ") + x;
+      help += " (" + c + ")";
+    }
+    const std::string key = p.key, flag = p.flag;
+    if (std::holds_alternative<bool*>(p.target)) {
+      cmd.add_flag_callback(flag, [&table, key, flag] { table.setFromText(key, "true", flag); }, help);
+    } else {
+      auto* opt = cmd.add_option_function<std::string>(
+          flag, [&table, key, flag](const std::string& v) { table.setFromText(key, v, flag); }, help);
+      opt->type_name(std::holds_alternative<std::string*>(p.target)       ? "TEXT"
+                     : std::holds_alternative<std::vector<double>*>(p.target) ? "X,Y,..."
+                     : std::holds_alternative<int*>(p.target)                 ? "INT"
+                                                                              : "NUMBER");
+      const std::string current = p.valueText();
+      if (!current.empty() && current != "[]") opt->default_str(current);
+    }
+  }
+}
+
+}  // namespace
+
 void addHullOptions(CLI::App& cmd, HullOptions& o) {
-  cmd.add_option("--hull", o.hull,
-                 "Hull mesh (STL, OBJ, PLY, ... and the same .gz); default: the embedded default hull");
-  cmd.add_option("--unit", o.unit, "Length unit of the mesh: m, cm, mm, ft, in")->capture_default_str();
-  cmd.add_option("--scale", o.scale, "Extra scale factor applied after the unit (e.g. 1/scale ratio)")
-      ->capture_default_str();
-  cmd.add_option("--forward", o.forward, "Mesh axis pointing to the bow: +x -x +y -y +z -z")->capture_default_str();
-  cmd.add_option("--up", o.up, "Mesh axis pointing up")->capture_default_str();
-  cmd.add_option("--offset", o.offset, "Translation x,y,z (m) after scaling, e.g. to put the baseline at z = 0")
-      ->delimiter(',')
-      ->expected(3);
-  cmd.add_option("--mirror", o.mirror, "Mirror a half hull about y = 0: auto, yes, no")
-      ->check(CLI::IsMember({"auto", "yes", "no"}))
-      ->capture_default_str();
+  auto& table = newTable();
+  cases::declareHullSource(table, o);
+  addFlags(cmd, table);
   cmd.add_option("--bilge-keel", o.bilge_keels,
                  "Bilge keels on both sides: x_start,x_end,span,thickness[,girth_fraction] in m "
                  "(girth 0 keel .. 1 waterline; omitted: the turn of the bilge). Repeatable");
-  cmd.add_flag("--no-bilge-keels", o.no_bilge_keels, "Drop the bilge keels of the default hull");
 }
 
 void addConditionOptions(CLI::App& cmd, ConditionOptions& o) {
-  cmd.add_option("--draft", o.draft, "Draft above the baseline at the reference x (m)");
-  cmd.add_option("--mass", o.mass, "Mass (kg): solve the equilibrium draft and trim instead of --draft");
-  cmd.add_option("--lcg", o.lcg, "x of the centre of gravity (m, hull frame); default: LCB");
-  cmd.add_option("--tcg", o.tcg, "y of the centre of gravity (m, to port)");
-  cmd.add_option("--kg", o.kg, "Height of the centre of gravity above the baseline (m)");
-  cmd.add_option("--heel", o.heel_deg, "Heel (deg, positive starboard down)");
-  cmd.add_option("--trim", o.trim_deg, "Trim (deg, positive bow down)");
-  cmd.add_option("--x-ref", o.x_ref, "x about which the hull heels and trims, where the draft is measured (m)");
-  cmd.add_option("--rho", o.rho, "Water density (kg/m^3)")->capture_default_str();
+  auto& table = newTable();
+  cases::declareCondition(table, o);
+  addFlags(cmd, table);
+}
+
+void addCaseFile(CLI::App& cmd, HullOptions& h, ConditionOptions& c) {
+  auto& table = newTable();
+  cases::declareHullInput(table, h, c);
+  cmd.add_option_function<std::string>(
+      "case", [&table](const std::string& file) { table.loadFile(file); },
+      "Case file (TOML) with [hull], [condition] and [fluid] tables; flags override it");
+}
+
+void addSetOption(CLI::App& cmd, HullOptions& h, ConditionOptions& c) {
+  auto& table = newTable();
+  cases::declareHullInput(table, h, c);
+  cmd.add_option_function<std::vector<std::string>>(
+      "--set",
+      [&table](const std::vector<std::string>& items) {
+        for (const auto& s : items) table.assign(s);
+      },
+      "Override any parameter: --set key=value (e.g. condition.kg=0.15). Repeatable");
 }
 
 namespace {
@@ -89,6 +129,8 @@ ResolvedHull resolveHull(const HullOptions& h, const ConditionOptions& c) {
     io.scale = geometry::unitScale(h.unit) * h.scale;
     io.forward = h.forward;
     io.up = h.up;
+    if (!h.offset.empty() && h.offset.size() != 3)
+      throw InputError("hull.offset", fmt::format("needs three values x,y,z, got {}", h.offset.size()));
     if (h.offset.size() == 3) io.offset = geometry::Vec3(h.offset[0], h.offset[1], h.offset[2]);
     io.mirror = h.mirror == "yes" ? geometry::Mirror::Always
                 : h.mirror == "no" ? geometry::Mirror::Never
@@ -100,7 +142,7 @@ ResolvedHull resolveHull(const HullOptions& h, const ConditionOptions& c) {
   if (c.draft && c.mass) throw InputError("--draft/--mass", "give the draft or the mass, not both");
   if (c.draft) { r.condition.draft = c.draft; }
   if (c.mass) { r.condition.mass = c.mass; r.condition.draft.reset(); }
-  if (c.kg) r.condition.kg = *c.kg;
+  if (c.kg) r.condition.kg = c.kg;
   r.condition.lcg = c.lcg;
   r.condition.tcg = c.tcg;
   r.condition.heel = c.heel_deg * M_PI / 180.0;

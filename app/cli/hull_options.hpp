@@ -1,35 +1,29 @@
 #pragma once
-// Options shared by the commands that take a hull: declared once here, registered on each
-// subcommand that needs them.
+// Command-line front of the hull and condition parameters. The parameters themselves are
+// declared once, in solver/cases/hull_input.cpp; here they become flags, a case file and --set.
 #include <CLI/CLI.hpp>
-#include <optional>
 #include <string>
 #include <vector>
 
+#include "solver/cases/hull_input.hpp"
 #include "solver/cases/hull_report.hpp"
 #include "solver/geometry/bilge_keel.hpp"
 #include "solver/geometry/mesh_io.hpp"
 
 namespace ssfsrvm::app {
 
-struct HullOptions {
-  std::string hull;  // file path; empty: the embedded default hull
-  std::string unit = "m";
-  double scale = 1.0;
-  std::string forward = "+x", up = "+z";
-  std::vector<double> offset;  // x,y,z
-  std::string mirror = "auto";
-  std::vector<std::string> bilge_keels;  // "x_start,x_end,span,thickness[,girth]"
-  bool no_bilge_keels = false;
-};
+using HullOptions = cases::HullSource;
+using ConditionOptions = cases::ConditionInput;
 
-struct ConditionOptions {
-  std::optional<double> draft, mass, lcg, kg, x_ref;
-  double tcg = 0, heel_deg = 0, trim_deg = 0, rho = 1000.0;
-};
-
+// Flags of the hull parameters (--hull, --unit, ...) plus the repeatable --bilge-keel.
 void addHullOptions(CLI::App& cmd, HullOptions& o);
+// Flags of the condition parameters (--draft, --mass, --kg, ...).
 void addConditionOptions(CLI::App& cmd, ConditionOptions& o);
+// An optional positional CASE.toml with [hull], [condition], [fluid]. Call before the other
+// add*Options so that flags given on the command line override the file.
+void addCaseFile(CLI::App& cmd, HullOptions& h, ConditionOptions& c);
+// --set key=value (repeatable) over every parameter; call last, it overrides file and flags.
+void addSetOption(CLI::App& cmd, HullOptions& h, ConditionOptions& c);
 
 struct ResolvedHull {
   geometry::LoadedHull loaded;

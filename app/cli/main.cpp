@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   ssfsrvm::app::addReportCommand(app, run);
   ssfsrvm::app::addHydrostaticsCommand(app, run);
   ssfsrvm::app::addSliceCommand(app, run);
+  ssfsrvm::app::addCaseTemplateCommand(app, run);
   ssfsrvm::app::addRenderCommand(app, run);
   ssfsrvm::app::addSectionCommand(app, run);
   ssfsrvm::app::addAnalyzeCommand(app, run);
@@ -27,6 +28,9 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "ssfsrvm: " << e.what() << " (see --help)\n";
+    return 2;
+  } catch (const ssfsrvm::InputError& e) {  // a flag or case file rejected while parsing
+    std::cerr << "ssfsrvm: " << e.what() << "\n";
     return 2;
   }
   try {

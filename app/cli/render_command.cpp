@@ -18,9 +18,10 @@ void addRenderCommand(CLI::App& app, Runner& run) {
   static int stations = 21, width = 1600, height = 1000, panels = 6;
   static std::string out = "hull.png", spacing = "uniform";
   static float azimuth = -50.f, elevation = 22.f;
+  addCaseFile(*cmd, hull, cond);
   addHullOptions(*cmd, hull);
   addConditionOptions(*cmd, cond);
-  cmd->add_option("--stations", stations, "Number of stations")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--stations", stations, "Number of stations")->check(CLI::Range(1, 2000))->capture_default_str();
   cmd->add_option("--spacing", spacing, "Station spacing: uniform or cosine")
       ->check(CLI::IsMember({"uniform", "cosine"}))
       ->capture_default_str();
@@ -33,6 +34,7 @@ void addRenderCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--azimuth", azimuth, "Camera azimuth (deg; 0 from ahead, -90 from starboard)")
       ->capture_default_str();
   cmd->add_option("--elevation", elevation, "Camera elevation (deg)")->capture_default_str();
+  addSetOption(*cmd, hull, cond);
   cmd->callback([&run] {
     run = [] {
       ResolvedHull r = resolveHull(hull, cond);

@@ -21,20 +21,22 @@ void addReportCommand(CLI::App& app, Runner& run) {
   static int stations = 21;
   static std::string out = "out", gz = "0:5:60";
   static int width = 1600, height = 1000;
+  addCaseFile(*cmd, hull, cond);
   addHullOptions(*cmd, hull);
   addConditionOptions(*cmd, cond);
-  cmd->add_option("--stations", stations, "Number of stations")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--stations", stations, "Number of stations")->check(CLI::Range(1, 2000))->capture_default_str();
   cmd->add_option("--gz", gz, "Heels of the GZ curve (deg): a:step:b or a,b,c")->capture_default_str();
   cmd->add_option("--out", out, "Output directory")->capture_default_str();
   cmd->add_option("--width", width, "Picture width (px)")->check(CLI::Range(64, 8192))->capture_default_str();
   cmd->add_option("--height", height, "Picture height (px)")->check(CLI::Range(64, 8192))->capture_default_str();
+  addSetOption(*cmd, hull, cond);
   cmd->callback([&run] {
     run = [] {
       const ResolvedHull r = resolveHull(hull, cond);
       cases::HullReportOptions opt;
       opt.condition = r.condition;
       opt.stations = stations;
-      opt.gz_heels = parseHeels(gz);
+      if (r.condition.kg) opt.gz_heels = parseHeels(gz);  // GZ needs G
       opt.table_drafts = 20;
       const cases::HullReport rep = cases::makeHullReport(r.loaded.mesh, r.loaded.report, r.keels, opt);
       std::error_code ec;
@@ -51,8 +53,9 @@ void addReportCommand(CLI::App& app, Runner& run) {
       const render::Image img =
           render::renderHullFigureOffscreen(hullFigure(r.loaded.mesh, rep), render::ViewState{}, width, height);
       render::writePng(img, (dir / "hull.png").string());
-      fmt::print("{}: volume {:.6g} m^3, KB {:.4f} m, BM {:.4f} m, GM {:.4f} m at draft {:.4f} m\n", rep.hull_name,
-                 rep.hydrostatics.volume, rep.hydrostatics.kb, rep.hydrostatics.bm_transverse, rep.gm,
+      fmt::print("{}: volume {:.6g} m^3, KB {:.4f} m, BM {:.4f} m, GM {} at draft {:.4f} m\n", rep.hull_name,
+                 rep.hydrostatics.volume, rep.hydrostatics.kb, rep.hydrostatics.bm_transverse,
+                 rep.gm ? fmt::format("{:.4f} m", *rep.gm) : std::string("unknown (no --kg)"),
                  rep.hydrostatics.position.draft);
       fmt::print("wrote {}\n      {}\n      {}\n      {}\n      {}\n", (dir / "hull.png").string(),
                  (dir / "hydrostatics.csv").string(), (dir / "gz.csv").string(), (dir / "stations.csv").string(),

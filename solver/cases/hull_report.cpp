@@ -33,6 +33,7 @@ HullReport makeHullReport(const TriMesh& hull, const MeshReport& mesh_report, co
                                               *c.draft, box.lo.z()));
     pos.draft = *c.draft;
   } else if (c.mass) {
+    if (!c.kg) throw InputError("--kg", "the equilibrium for a mass needs the height of G above the baseline");
     MassProperties m;
     m.mass = *c.mass;
     FloatingPosition upright = pos;
@@ -40,19 +41,20 @@ HullReport makeHullReport(const TriMesh& hull, const MeshReport& mesh_report, co
     const double lcg =
         c.lcg ? *c.lcg : model.at([&] { upright.draft = draftForVolume(model, *c.mass / c.rho, upright); return upright; }())
                              .centre_of_buoyancy.x();
-    m.centre_of_gravity = Vec3(lcg, c.tcg, c.kg);
+    m.centre_of_gravity = Vec3(lcg, c.tcg, *c.kg);
     pos = equilibrium(model, m, c.rho, upright);
   } else {
     throw InputError("--draft/--mass", "give the draft or the mass of the hull");
   }
   r.position = pos;
   r.hydrostatics = model.at(pos);
-  r.gm = r.hydrostatics.gm(c.kg);
+  if (c.kg) r.gm = r.hydrostatics.gm(*c.kg);
   if (!options.gz_heels.empty()) {
+    if (!c.kg) throw InputError("--kg", "the GZ curve needs the height of G above the baseline");
     const double lcg = c.lcg.value_or(r.hydrostatics.centre_of_buoyancy.x());
     FloatingPosition upright = pos;
     upright.heel = 0;
-    r.gz = gzCurve(model, r.hydrostatics.volume, Vec3(lcg, c.tcg, c.kg), options.gz_heels, upright,
+    r.gz = gzCurve(model, r.hydrostatics.volume, Vec3(lcg, c.tcg, *c.kg), options.gz_heels, upright,
                    options.gz_free_trim);
   }
   if (options.table_drafts > 0) {
@@ -77,7 +79,8 @@ HullReport makeHullReport(const TriMesh& hull, const MeshReport& mesh_report, co
   return r;
 }
 
-nlohmann::json hydrostaticsJson(const Hydrostatics& h, double kg, double rho) {
+nlohmann::json hydrostaticsJson(const Hydrostatics& h, std::optional<double> kg, double rho) {
+  const auto orNull = [](std::optional<double> v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
   return {
       {"draft_m", h.position.draft},
       {"heel_deg", h.position.heel * 180 / M_PI},
@@ -94,9 +97,9 @@ nlohmann::json hydrostaticsJson(const Hydrostatics& h, double kg, double rho) {
       {"bm_l_m", h.bm_longitudinal},
       {"km_t_m", h.km_transverse},
       {"km_l_m", h.km_longitudinal},
-      {"kg_m", kg},
-      {"gm_m", h.gm(kg)},
-      {"gm_l_m", h.gm_longitudinal(kg)},
+      {"kg_m", orNull(kg)},
+      {"gm_m", kg ? nlohmann::json(h.gm(*kg)) : nlohmann::json(nullptr)},
+      {"gm_l_m", kg ? nlohmann::json(h.gm_longitudinal(*kg)) : nlohmann::json(nullptr)},
       {"wetted_area_m2", h.wetted_area},
       {"waterline_length_m", h.waterline_length},
       {"waterline_beam_m", h.waterline_beam},

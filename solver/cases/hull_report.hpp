@@ -19,7 +19,7 @@ struct HullCondition {
   std::optional<double> mass;       // kg; with lcg (and tcg) gives the equilibrium draft and trim
   std::optional<double> lcg;        // m, hull-frame x of G (default: x of B at the draft found upright)
   double tcg = 0;                   // m, hull-frame y of G
-  double kg = 0;                    // m, height of G above the baseline
+  std::optional<double> kg;         // m, height of G above the baseline (needed for GM, GZ, --mass)
   double heel = 0;                  // rad
   double trim = 0;                  // rad (ignored when solved from mass)
   std::optional<double> x_ref;      // m, heel/trim reference (default: middle of the hull's length)
@@ -40,7 +40,8 @@ struct HullReport {
   geometry::MeshReport mesh;
   geometry::FloatingPosition position;
   geometry::Hydrostatics hydrostatics;
-  double kg = 0, gm = 0, rho = 1000.0;
+  std::optional<double> kg, gm;  // absent when no KG was given
+  double rho = 1000.0;
   std::vector<geometry::GzPoint> gz;
   std::vector<geometry::Hydrostatics> table;  // over drafts, upright
   std::vector<geometry::BilgeKeel> keels;
@@ -51,7 +52,7 @@ struct HullReport {
 HullReport makeHullReport(const geometry::TriMesh& hull, const geometry::MeshReport& mesh_report,
                           const std::vector<geometry::BilgeKeelSpec>& keels, const HullReportOptions& options);
 
-nlohmann::json hydrostaticsJson(const geometry::Hydrostatics& h, double kg, double rho);
+nlohmann::json hydrostaticsJson(const geometry::Hydrostatics& h, std::optional<double> kg, double rho);
 nlohmann::json reportJson(const HullReport& report);
 
 // CSV files, written whole and flushed: the hydrostatic table, the GZ curve, the station contours.

@@ -35,6 +35,16 @@ if(NOT n EQUAL 5)
   message(FATAL_ERROR "slice --json lists ${n} stations, expected 5")
 endif()
 
+# A case file with flags and --set on top of it: the later source wins.
+file(WRITE ${WORK}/case.toml "[condition]\ndraft = 0.12\nkg = 0.10\n[fluid]\nrho = 1025.0\n")
+run(case_json hydrostatics ${WORK}/case.toml --kg 0.14 --set condition.draft=0.125 --json)
+string(JSON draft GET "${OUT}" draft_m)
+string(JSON kg GET "${OUT}" kg_m)
+string(JSON rho GET "${OUT}" rho_kg_m3)
+if(NOT draft EQUAL 0.125 OR NOT kg EQUAL 0.14 OR NOT rho EQUAL 1025)
+  message(FATAL_ERROR "case file / flag / --set precedence wrong: draft ${draft}, kg ${kg}, rho ${rho}")
+endif()
+
 # The foundation issue's done-when: hydrostatics of the DTC mesh as JSON.
 if(EXISTS ${DATA}/hulls/DTC-scaled.stl.gz)
   run(dtc_json hydrostatics --hull ${DATA}/hulls/DTC-scaled.stl.gz --draft 0.244 --kg 0.2 --json)

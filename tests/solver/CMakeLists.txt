@@ -18,7 +18,7 @@ ssfsrvm_add_gtest(test_solver_shared_hulls
 target_include_directories(test_solver_shared_hulls PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 
 ssfsrvm_add_gtest(test_solver_cases
-  SOURCES cases/test_hull_report.cpp
+  SOURCES cases/test_hull_report.cpp cases/test_params.cpp
   LIBS ${SOLVER_TEST_LIBS})
 target_include_directories(test_solver_cases PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 

@@ -26,10 +26,11 @@ TEST(HullReport, DefaultHullAtItsDesignDraft) {
   double v = 0;
   for (const auto& s : r.stations) v += s.areaBelowSurface() * s.width;
   EXPECT_NEAR(v, r.hydrostatics.volume, 0.02 * r.hydrostatics.volume);
-  EXPECT_NEAR(r.gm, r.hydrostatics.km_transverse - h.kg, 1e-12);
+  ASSERT_TRUE(r.gm);
+  EXPECT_NEAR(*r.gm, r.hydrostatics.km_transverse - h.kg, 1e-12);
   ASSERT_EQ(r.gz.size(), 3u);
   EXPECT_NEAR(r.gz[0].gz, 0.0, 1e-9);
-  EXPECT_NEAR(r.gz[1].gz, r.gm * std::sin(0.1), 0.1 * r.gm * std::sin(0.1));  // small heel: GM sin(phi)
+  EXPECT_NEAR(r.gz[1].gz, *r.gm * std::sin(0.1), 0.1 * *r.gm * std::sin(0.1));  // small heel: GM sin(phi)
   ASSERT_EQ(r.table.size(), 5u);
   for (std::size_t k = 1; k < r.table.size(); ++k) EXPECT_GT(r.table[k].volume, r.table[k - 1].volume);
   const auto j = cases::reportJson(r);
@@ -70,6 +71,9 @@ TEST(HullReport, BadConditionsAreInputErrors) {
   o.condition.draft = -0.5;  // below the keel
   EXPECT_THROW(cases::makeHullReport(h.mesh, checkMesh(h.mesh), {}, o), InputError);
   o.condition.draft.reset();
+  o.condition.mass = 50.0;  // without KG
+  EXPECT_THROW(cases::makeHullReport(h.mesh, checkMesh(h.mesh), {}, o), InputError);
+  o.condition.kg = h.kg;
   o.condition.mass = 1e6;  // more than the hull can carry
   EXPECT_THROW(cases::makeHullReport(h.mesh, checkMesh(h.mesh), {}, o), InputError);
 }

@@ -1,0 +1,19 @@
+# ssfsrvm-workbench: the GLFW desktop program. GLFW loads the OpenGL library at run time and
+# the render library calls GL only through its own loaded table, so nothing here links libGL.
+# ImGui's GLFW platform backend comes from the system libimgui.a; its OpenGL renderer backend
+# is not used (render/imgui_renderer.* replaces it).
+if(NOT TARGET glfw)
+  message(STATUS "GLFW not found: ssfsrvm-workbench is not built")
+  return()
+endif()
+
+add_library(ssfsrvm_workbench STATIC workbench.cpp)
+# The header is included as "app/workbench/workbench.hpp".
+target_include_directories(ssfsrvm_workbench PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/../..")
+target_include_directories(ssfsrvm_workbench SYSTEM PRIVATE "${IMGUI_INCLUDEDIR}/backends")
+target_link_libraries(ssfsrvm_workbench
+  PUBLIC ssfsrvm_render
+  PRIVATE glfw PkgConfig::IMGUI ssfsrvm_warnings)
+
+add_executable(ssfsrvm-workbench main.cpp)
+target_link_libraries(ssfsrvm-workbench PRIVATE ssfsrvm_workbench ssfsrvm_app_common ssfsrvm_warnings)

@@ -1,0 +1,219 @@
+#include "app/workbench/workbench.hpp"
+
+#include "render/detail/math.hpp"
+#include "render/figure_renderer.hpp"
+#include "render/gl_api.hpp"
+#include "render/image.hpp"
+#include "render/imgui_renderer.hpp"
+#include "render/imgui_setup.hpp"
+#include "render/readback.hpp"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <string_view>
+#include <utility>
+
+namespace ssfsrvm::workbench {
+
+namespace {
+
+void* glfwLoader(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
+
+void printGlfwError(int code, const char* description) {
+  std::fprintf(stderr, "ssfsrvm-workbench: GLFW error %d: %s\n", code, description);
+}
+
+/// Mouse handling for the orbit camera: left drag orbits, right or middle drag pans, the wheel
+/// zooms, a double click returns to the fitted view. Only input over the 3-D area that ImGui
+/// does not want counts; a drag keeps going when the pointer leaves the area.
+class CameraController {
+ public:
+  void update(render::ViewState& view, const render::FigureRenderer& renderer) {
+    const ImGuiIO& io = ImGui::GetIO();
+    const render::RectF& area = renderer.lastLayout().view3d;
+    const bool over = !io.WantCaptureMouse && area.contains(io.MousePos.x, io.MousePos.y);
+    if (button_ >= 0 && !io.MouseDown[button_]) button_ = -1;
+    if (over && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
+      const render::OrbitCamera defaults;
+      view.auto_fit = true;
+      view.camera.azimuth_deg = defaults.azimuth_deg;
+      view.camera.elevation_deg = defaults.elevation_deg;
+      button_ = -1;
+      return;
+    }
+    for (int b = 0; b < 3 && button_ < 0; ++b)
+      if (over && io.MouseClicked[b]) button_ = b;
+
+    auto takeOver = [&] {
+      if (view.auto_fit) {
+        view.camera = renderer.lastCamera();
+        view.auto_fit = false;
+      }
+    };
+    const float dx = io.MouseDelta.x;
+    const float dy = io.MouseDelta.y;
+    if (button_ == 0 && (dx != 0.f || dy != 0.f)) {
+      takeOver();
+      view.camera.azimuth_deg = std::fmod(view.camera.azimuth_deg - 0.4f * dx, 360.f);
+      view.camera.elevation_deg = std::clamp(view.camera.elevation_deg + 0.4f * dy, -89.f, 89.f);
+    } else if ((button_ == 1 || button_ == 2) && (dx != 0.f || dy != 0.f) && area.h > 0.f) {
+      takeOver();
+      const render::detail::CameraFrame f = render::detail::cameraFrame(view.camera);
+      const float metresPerPixel =
+          2.f * view.camera.distance * std::tan(render::detail::radians(view.camera.fov_y_deg) * 0.5f) / area.h;
+      const auto shift = render::detail::add(render::detail::scale(f.right, -dx * metresPerPixel),
+                                             render::detail::scale(f.up, dy * metresPerPixel));
+      view.camera.target = render::detail::add(view.camera.target, shift);
+    }
+    if (over && io.MouseWheel != 0.f) {
+      takeOver();
+      view.camera.distance = std::clamp(view.camera.distance * std::pow(0.88f, io.MouseWheel), 0.1f, 1.0e5f);
+    }
+  }
+
+ private:
+  int button_ = -1;
+};
+
+struct GlfwSession {
+  bool ok = false;
+  GLFWwindow* window = nullptr;
+  GlfwSession() {
+    glfwSetErrorCallback(printGlfwError);
+    ok = glfwInit() == GLFW_TRUE;
+  }
+  ~GlfwSession() {
+    if (window != nullptr) glfwDestroyWindow(window);
+    if (ok) glfwTerminate();
+  }
+  GlfwSession(const GlfwSession&) = delete;
+  GlfwSession& operator=(const GlfwSession&) = delete;
+};
+
+struct ImGuiSession {
+  ImGuiContext* context = nullptr;
+  bool platform = false;
+  ImGuiSession() {
+    IMGUI_CHECKVERSION();
+    context = ImGui::CreateContext();
+    ImGui::SetCurrentContext(context);
+  }
+  ~ImGuiSession() {
+    if (platform) ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext(context);
+  }
+  ImGuiSession(const ImGuiSession&) = delete;
+  ImGuiSession& operator=(const ImGuiSession&) = delete;
+};
+
+
+
+}  // namespace
+
+
+int runWorkbench(render::HullFigure figure, const WorkbenchOptions& options) {
+  GlfwSession glfw;
+  if (!glfw.ok) {
+    std::fprintf(stderr, "ssfsrvm-workbench: cannot initialise GLFW (is a display available?)\n");
+    return 1;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_DEPTH_BITS, 24);
+  glfw.window = glfwCreateWindow(options.width, options.height, options.window_title.c_str(), nullptr, nullptr);
+  if (glfw.window == nullptr) {
+    std::fprintf(stderr, "ssfsrvm-workbench: cannot create a window with an OpenGL 3.3 core context\n");
+    return 1;
+  }
+  glfwMakeContextCurrent(glfw.window);
+  glfwSwapInterval(options.vsync && options.frames == 0 ? 1 : 0);
+
+  render::GlApi gl;
+  try {
+    gl.loadOrThrow(&glfwLoader);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ssfsrvm-workbench: %s\n", e.what());
+    return 1;
+  }
+
+  ImGuiSession imgui;
+  imgui.platform = ImGui_ImplGlfw_InitForOpenGL(glfw.window, true);
+  if (!imgui.platform) {
+    std::fprintf(stderr, "ssfsrvm-workbench: ImGui GLFW platform backend failed\n");
+    return 1;
+  }
+  float xscale = 1.f;
+  float yscale = 1.f;
+  glfwGetWindowContentScale(glfw.window, &xscale, &yscale);
+  render::UiSetupOptions ui;
+  ui.scale = std::clamp(std::max(xscale, yscale), 1.f, 3.f);
+  const render::UiFonts fonts = render::setupImGuiFontsAndStyle(ui);
+
+  int status = 0;
+  try {
+    render::ImGuiRenderer imguiRenderer(gl);
+    render::FigureRenderer figureRenderer(gl, fonts, options.msaa_samples);
+    render::ViewState view = options.view;
+    if (view.hint.empty()) {
+      view.hint =
+          "Left drag: orbit  \xC2\xB7  right/middle drag: pan  \xC2\xB7  wheel: zoom  \xC2\xB7  "
+          "double click: reset  \xC2\xB7  Esc: quit";
+    }
+    CameraController controller;
+    bool screenshotTaken = false;
+    int fbWidth = 0;
+    int fbHeight = 0;
+
+    auto drawFrame = [&] {
+      glfwGetFramebufferSize(glfw.window, &fbWidth, &fbHeight);
+      imguiRenderer.newFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      controller.update(view, figureRenderer);
+      render::drawHullFigure(figureRenderer, figure, view, fbWidth, fbHeight);
+      ImGui::Render();
+      imguiRenderer.render(ImGui::GetDrawData());
+    };
+    auto saveScreenshot = [&] {
+      const render::Image shot = render::readFramebufferRgba(gl, fbWidth, fbHeight);
+      render::writePng(shot, options.screenshot_path);
+      screenshotTaken = true;
+    };
+
+    for (int frame = 0; !glfwWindowShouldClose(glfw.window);) {
+      glfwPollEvents();
+      if (glfwGetKey(glfw.window, GLFW_KEY_ESCAPE) == GLFW_PRESS) glfwSetWindowShouldClose(glfw.window, GLFW_TRUE);
+      int w = 0;
+      int h = 0;
+      glfwGetFramebufferSize(glfw.window, &w, &h);
+      if (w <= 0 || h <= 0) {  // minimised
+        glfwWaitEventsTimeout(0.1);
+        continue;
+      }
+      drawFrame();
+      ++frame;
+      const bool last = options.frames > 0 && frame >= options.frames;
+      if (last && !options.screenshot_path.empty()) saveScreenshot();
+      glfwSwapBuffers(glfw.window);
+      if (last) break;
+    }
+    if (!options.screenshot_path.empty() && !screenshotTaken) {
+      drawFrame();  // the window was closed: draw the final state once more and save it
+      saveScreenshot();
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ssfsrvm-workbench: %s\n", e.what());
+    status = 1;
+  }
+  return status;
+}
+
+}  // namespace ssfsrvm::workbench

@@ -1,0 +1,33 @@
+# Tests of render/ (off-screen, no display needed) and a windowed smoke test of the workbench.
+ssfsrvm_add_gtest(ssfsrvm_render_tests
+  SOURCES image_test.cpp geometry_test.cpp offscreen_render_test.cpp
+  LIBS ssfsrvm_render_offscreen
+  LABELS render)
+
+# Checks that a PNG exists, has the expected size and is not blank.
+add_executable(ssfsrvm_png_check png_check.cpp)
+target_link_libraries(ssfsrvm_png_check PRIVATE ssfsrvm_render ssfsrvm_warnings)
+
+# Nothing that renders links a GL library directly (pitfall 2).
+set(ssfsrvm_render_exes $<TARGET_FILE:ssfsrvm_render_tests>)
+if(TARGET ssfsrvm-workbench)
+  list(APPEND ssfsrvm_render_exes $<TARGET_FILE:ssfsrvm-workbench>)
+endif()
+add_test(NAME render_links_no_libgl
+  COMMAND ${CMAKE_COMMAND} "-DEXES=${ssfsrvm_render_exes}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_libgl.cmake)
+set_tests_properties(render_links_no_libgl PROPERTIES LABELS render)
+
+# The workbench in a virtual X server: 5 frames, screenshot, check.
+find_program(SSFSRVM_XVFB_RUN xvfb-run)
+if(TARGET ssfsrvm-workbench AND SSFSRVM_XVFB_RUN)
+  add_test(NAME workbench_screenshot_xvfb
+    COMMAND ${CMAKE_COMMAND}
+      -DXVFB_RUN=${SSFSRVM_XVFB_RUN}
+      -DWORKBENCH=$<TARGET_FILE:ssfsrvm-workbench>
+      -DCHECKER=$<TARGET_FILE:ssfsrvm_png_check>
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/workbench_screenshot.png
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_workbench_screenshot.cmake)
+  set_tests_properties(workbench_screenshot_xvfb PROPERTIES LABELS gui TIMEOUT 90)
+elseif(TARGET ssfsrvm-workbench)
+  message(STATUS "xvfb-run not found: the workbench screenshot test is not registered")
+endif()
