@@ -76,26 +76,23 @@ void addSliceCommand(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand("slice", "Cut a hull into station contours (with bilge keels) at a floating position");
   static HullOptions hull;
   static ConditionOptions cond;
-  static int stations = 21;
-  static std::string spacing = "uniform", out;
+  static StationOptions stations;
+  static std::string out;
   static bool json = false;
-  addCaseFile(*cmd, hull, cond);
+  addCaseFile(*cmd, hull, cond, &stations);
   addHullOptions(*cmd, hull);
   addConditionOptions(*cmd, cond);
-  cmd->add_option("--stations", stations, "Number of stations")->check(CLI::Range(1, 2000))->capture_default_str();
-  cmd->add_option("--spacing", spacing, "Station spacing: uniform or cosine")
-      ->check(CLI::IsMember({"uniform", "cosine"}))
-      ->capture_default_str();
+  addStationOptions(*cmd, stations);
   cmd->add_option("--out", out, "CSV of the contours (station, x, width, loop, closed, point, y, z)");
   cmd->add_flag("--json", json, "Print a JSON summary of the stations");
-  addSetOption(*cmd, hull, cond);
+  addSetOption(*cmd, hull, cond, &stations);
   cmd->callback([&run] {
     run = [] {
       ResolvedHull r = resolveHull(hull, cond);
       cases::HullReportOptions opt;
       opt.condition = r.condition;
-      opt.stations = stations;
-      opt.spacing = spacing == "cosine" ? geometry::Spacing::Cosine : geometry::Spacing::Uniform;
+      opt.stations = stations.count;
+      opt.spacing = spacingOf(stations);
       const cases::HullReport rep = cases::makeHullReport(r.loaded.mesh, r.loaded.report, r.keels, opt);
       if (!out.empty()) {
         cases::writeStationsCsv(rep.stations, out);
@@ -120,13 +117,15 @@ void addSliceCommand(CLI::App& app, Runner& run) {
 }
 
 void addCaseTemplateCommand(CLI::App& app, Runner& run) {
-  auto* cmd = app.add_subcommand("case-template", "Print a documented case file with every hull and condition key");
+  auto* cmd = app.add_subcommand("case-template", "Print a documented case file with every hull, condition and station key");
   cmd->callback([&run] {
     run = [] {
       HullOptions hull;
       ConditionOptions cond;
+      StationOptions stations;
       cases::ParamTable table;
       cases::declareHullInput(table, hull, cond);
+      cases::declareStations(table, stations);
       std::cout << "# SSFSRVM case file: every key with its meaning, unit and range; values are the defaults.\n"
                 << table.toToml();
       return 0;

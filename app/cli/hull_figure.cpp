@@ -37,14 +37,15 @@ render::HullFigure hullFigure(const TriMesh& hull, const cases::HullReport& r, i
   render::HullFigure f;
   const auto& h = r.hydrostatics;
   const FloatingPosition& pos = r.position;
-  f.title = fmt::format("{}  -  draft {:.3f} m, heel {:.1f} deg, trim {:.2f} deg", r.hull_name, pos.draft,
-                        pos.heel * 180 / M_PI, pos.trim * 180 / M_PI);
+  f.title = r.floating ? fmt::format("{}  -  draft {:.3f} m, heel {:.1f} deg, trim {:.2f} deg", r.hull_name,
+                                     pos.draft, pos.heel * 180 / M_PI, pos.trim * 180 / M_PI)
+                       : fmt::format("{}  -  no draft given: hull frame, dry", r.hull_name);
   f.meshes.push_back(soup(hull, pos, {0.74f, 0.75f, 0.78f, 1.f}, "hull"));
   for (const auto& k : r.keels) f.meshes.push_back(soup(bilgeKeelMesh(k), pos, {0.85f, 0.33f, 0.10f, 1.f}, "bilge keel"));
 
   const TriMesh earth = toEarth(hull, pos);
   const Box3 box = earth.bounds();
-  {  // translucent water plane around the hull
+  if (r.floating) {  // translucent water plane around the hull
     const float x0 = float(box.lo.x() - 0.08 * box.size().x()), x1 = float(box.hi.x() + 0.08 * box.size().x());
     const float y = float(0.9 * std::max(box.size().y(), 0.2 * box.size().x()));
     render::TriangleMesh water;
@@ -54,7 +55,7 @@ render::HullFigure hullFigure(const TriMesh& hull, const cases::HullReport& r, i
     water.xyz = {x0, -y, 0, x1, -y, 0, x1, y, 0, x0, -y, 0, x1, y, 0, x0, y, 0};
     f.meshes.push_back(water);
   }
-  for (const auto& wl : waterlines(earth)) {
+  for (const auto& wl : r.floating ? waterlines(earth) : std::vector<Contour>{}) {
     render::Polyline3 line;
     line.name = "waterline";
     line.colour = {0.05f, 0.35f, 0.75f, 1.f};
@@ -102,7 +103,23 @@ render::HullFigure hullFigure(const TriMesh& hull, const cases::HullReport& r, i
       panel.curves.push_back(std::move(c));
     }
     panel.waterline_z = 0.f;
+    panel.show_waterline = r.floating;
     f.sections.push_back(std::move(panel));
+  }
+  if (!r.floating) {
+    const Box3 hb = hull.bounds();
+    f.info_lines = {
+        fmt::format("Length\t{:.4g} m", hb.size().x()),
+        fmt::format("Breadth\t{:.4g} m", hb.size().y()),
+        fmt::format("Depth\t{:.4g} m", hb.size().z()),
+        fmt::format("Triangles\t{}", r.mesh.triangles),
+        fmt::format("Open edges\t{}", r.mesh.boundary_edges),
+        "",
+        fmt::format("Stations\t{}", r.stations.size()),
+        "Give --draft for the waterline and the hydrostatics",
+        "Axes: x forward, y port, z up; sections seen from ahead",
+    };
+    return f;
   }
   const double length = h.waterline_length, beam = h.waterline_beam;
   f.info_lines = {

@@ -63,17 +63,38 @@ void addConditionOptions(CLI::App& cmd, ConditionOptions& o) {
   addFlags(cmd, table);
 }
 
-void addCaseFile(CLI::App& cmd, HullOptions& h, ConditionOptions& c) {
+void addStationOptions(CLI::App& cmd, StationOptions& o) {
   auto& table = newTable();
-  cases::declareHullInput(table, h, c);
-  cmd.add_option_function<std::string>(
-      "case", [&table](const std::string& file) { table.loadFile(file); },
-      "Case file (TOML) with [hull], [condition] and [fluid] tables; flags override it");
+  cases::declareStations(table, o);
+  addFlags(cmd, table);
 }
 
-void addSetOption(CLI::App& cmd, HullOptions& h, ConditionOptions& c) {
+geometry::Spacing spacingOf(const StationOptions& o) {
+  return o.spacing == "cosine" ? geometry::Spacing::Cosine : geometry::Spacing::Uniform;
+}
+
+void addImageSizeOptions(CLI::App& cmd, int& width, int& height) {
+  cmd.add_option("--width", width, "Picture width (px)")->check(CLI::Range(64, 8192))->capture_default_str();
+  cmd.add_option("--height", height, "Picture height (px)")->check(CLI::Range(64, 8192))->capture_default_str();
+}
+
+void addCaseFile(CLI::App& cmd, HullOptions& h, ConditionOptions& c, StationOptions* stations) {
   auto& table = newTable();
   cases::declareHullInput(table, h, c);
+  // Every command reads the whole case schema; keys it has no use for are accepted and ignored.
+  static std::deque<StationOptions> unused;
+  cases::declareStations(table, stations ? *stations : unused.emplace_back());
+  cmd.add_option_function<std::string>(
+      "case", [&table](const std::string& file) { table.loadFile(file); },
+      "Case file (TOML) with [hull], [condition], [fluid] (and [stations]) tables; flags override it");
+}
+
+void addSetOption(CLI::App& cmd, HullOptions& h, ConditionOptions& c, StationOptions* stations) {
+  auto& table = newTable();
+  cases::declareHullInput(table, h, c);
+  // Every command reads the whole case schema; keys it has no use for are accepted and ignored.
+  static std::deque<StationOptions> unused;
+  cases::declareStations(table, stations ? *stations : unused.emplace_back());
   cmd.add_option_function<std::vector<std::string>>(
       "--set",
       [&table](const std::vector<std::string>& items) {

@@ -19,11 +19,18 @@ using ConditionOptions = cases::ConditionInput;
 void addHullOptions(CLI::App& cmd, HullOptions& o);
 // Flags of the condition parameters (--draft, --mass, --kg, ...).
 void addConditionOptions(CLI::App& cmd, ConditionOptions& o);
+using StationOptions = cases::StationInput;
+// --stations and --spacing.
+void addStationOptions(CLI::App& cmd, StationOptions& o);
+geometry::Spacing spacingOf(const StationOptions& o);
+// --width and --height of a picture.
+void addImageSizeOptions(CLI::App& cmd, int& width, int& height);
+
 // An optional positional CASE.toml with [hull], [condition], [fluid]. Call before the other
 // add*Options so that flags given on the command line override the file.
-void addCaseFile(CLI::App& cmd, HullOptions& h, ConditionOptions& c);
+void addCaseFile(CLI::App& cmd, HullOptions& h, ConditionOptions& c, StationOptions* stations = nullptr);
 // --set key=value (repeatable) over every parameter; call last, it overrides file and flags.
-void addSetOption(CLI::App& cmd, HullOptions& h, ConditionOptions& c);
+void addSetOption(CLI::App& cmd, HullOptions& h, ConditionOptions& c, StationOptions* stations = nullptr);
 
 struct ResolvedHull {
   geometry::LoadedHull loaded;

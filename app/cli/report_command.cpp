@@ -18,24 +18,24 @@ void addReportCommand(CLI::App& app, Runner& run) {
                                            "picture (the main job on the embedded default hull)");
   static HullOptions hull;
   static ConditionOptions cond;
-  static int stations = 21;
+  static StationOptions stations;
   static std::string out = "out", gz = "0:5:60";
   static int width = 1600, height = 1000;
-  addCaseFile(*cmd, hull, cond);
+  addCaseFile(*cmd, hull, cond, &stations);
   addHullOptions(*cmd, hull);
   addConditionOptions(*cmd, cond);
-  cmd->add_option("--stations", stations, "Number of stations")->check(CLI::Range(1, 2000))->capture_default_str();
+  addStationOptions(*cmd, stations);
   cmd->add_option("--gz", gz, "Heels of the GZ curve (deg): a:step:b or a,b,c")->capture_default_str();
   cmd->add_option("--out", out, "Output directory")->capture_default_str();
-  cmd->add_option("--width", width, "Picture width (px)")->check(CLI::Range(64, 8192))->capture_default_str();
-  cmd->add_option("--height", height, "Picture height (px)")->check(CLI::Range(64, 8192))->capture_default_str();
-  addSetOption(*cmd, hull, cond);
+  addImageSizeOptions(*cmd, width, height);
+  addSetOption(*cmd, hull, cond, &stations);
   cmd->callback([&run] {
     run = [] {
       const ResolvedHull r = resolveHull(hull, cond);
       cases::HullReportOptions opt;
       opt.condition = r.condition;
-      opt.stations = stations;
+      opt.stations = stations.count;
+      opt.spacing = spacingOf(stations);
       if (r.condition.kg) opt.gz_heels = parseHeels(gz);  // GZ needs G
       opt.table_drafts = 20;
       const cases::HullReport rep = cases::makeHullReport(r.loaded.mesh, r.loaded.report, r.keels, opt);

@@ -16,20 +16,20 @@ int main(int argc, char** argv) {
                "Mouse: left drag orbits, right or middle drag pans, wheel zooms, double click resets; Esc quits."};
   app::HullOptions hull;
   app::ConditionOptions cond;
+  app::StationOptions stations;
   workbench::WorkbenchOptions options;
-  int stations = 21;
   std::string size;
   bool demo = false, no_vsync = false;
-  app::addCaseFile(cli, hull, cond);
+  app::addCaseFile(cli, hull, cond, &stations);
   app::addHullOptions(cli, hull);
   app::addConditionOptions(cli, cond);
-  cli.add_option("--stations", stations, "Number of stations")->check(CLI::Range(1, 2000))->capture_default_str();
+  app::addStationOptions(cli, stations);
   cli.add_option("--frames", options.frames, "Quit after this many frames (0: run until closed)");
   cli.add_option("--screenshot", options.screenshot_path, "Save the last frame to this PNG");
   cli.add_option("--size", size, "Window size WxH (default 1280x800)");
   cli.add_flag("--no-vsync", no_vsync, "Do not wait for the display's refresh");
   cli.add_flag("--demo", demo, "Show the renderer's built-in demo figure instead of a hull");
-  app::addSetOption(cli, hull, cond);
+  app::addSetOption(cli, hull, cond, &stations);
   try {
     cli.parse(argc, argv);
     if (!size.empty()) {
@@ -44,7 +44,8 @@ int main(int argc, char** argv) {
     const app::ResolvedHull r = app::resolveHull(hull, cond);
     cases::HullReportOptions opt;
     opt.condition = r.condition;
-    opt.stations = stations;
+    opt.stations = stations.count;
+    opt.spacing = app::spacingOf(stations);
     const cases::HullReport rep = cases::makeHullReport(r.loaded.mesh, r.loaded.report, r.keels, opt);
     return workbench::runWorkbench(app::hullFigure(r.loaded.mesh, rep), options);
   } catch (const CLI::ParseError& e) {

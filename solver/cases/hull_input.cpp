@@ -19,6 +19,13 @@ void declareHullSource(ParamTable& t, HullSource& h) {
   t.add("hull.no_bilge_keels", &h.no_bilge_keels, "Drop the bilge keels of the default hull").cli("--no-bilge-keels");
 }
 
+void declareStations(ParamTable& t, StationInput& s) {
+  t.add("stations.count", &s.count, "Number of stations (strips of the hull)").range(1, 2000).cli("--stations");
+  t.add("stations.spacing", &s.spacing, "Station spacing; cosine makes the strips narrower toward the ends")
+      .oneOf({"uniform", "cosine"})
+      .cli("--spacing");
+}
+
 void declareCondition(ParamTable& t, ConditionInput& c) {
   t.add("condition.draft", &c.draft, "Draft above the baseline at x_ref", "m").cli("--draft");
   t.add("condition.mass", &c.mass, "Mass: solve the equilibrium draft and trim instead of giving the draft", "kg")

@@ -26,7 +26,13 @@ struct ConditionInput {
   double tcg = 0, heel_deg = 0, trim_deg = 0, rho = 1000.0;
 };
 
+struct StationInput {
+  int count = 21;
+  std::string spacing = "uniform";  // uniform | cosine
+};
+
 void declareHullSource(ParamTable& table, HullSource& hull);
+void declareStations(ParamTable& table, StationInput& stations);
 void declareCondition(ParamTable& table, ConditionInput& condition);
 inline void declareHullInput(ParamTable& table, HullSource& hull, ConditionInput& condition) {
   declareHullSource(table, hull);

@@ -79,6 +79,19 @@ HullReport makeHullReport(const TriMesh& hull, const MeshReport& mesh_report, co
   return r;
 }
 
+HullReport makeDryReport(const TriMesh& hull, const MeshReport& mesh_report, int stations, Spacing spacing) {
+  HullReport r;
+  r.hull_name = hull.name;
+  r.mesh = mesh_report;
+  r.floating = false;
+  const Box3 box = hull.bounds();
+  r.position.x_ref = 0.5 * (box.lo.x() + box.hi.x());  // draft 0: the earth frame is the hull frame
+  // Planes just inside the ends, so that the end stations cut the hull.
+  const double inset = 1e-6 * box.size().x();
+  r.stations = sliceStations(hull, r.position, layStations(stations, box.lo.x() + inset, box.hi.x() - inset, spacing));
+  return r;
+}
+
 nlohmann::json hydrostaticsJson(const Hydrostatics& h, std::optional<double> kg, double rho) {
   const auto orNull = [](std::optional<double> v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
   return {

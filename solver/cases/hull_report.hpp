@@ -37,6 +37,7 @@ struct HullReportOptions {
 
 struct HullReport {
   std::string hull_name;
+  bool floating = true;  // false: no draft was given; stations cut the whole hull, no hydrostatics
   geometry::MeshReport mesh;
   geometry::FloatingPosition position;
   geometry::Hydrostatics hydrostatics;
@@ -51,6 +52,11 @@ struct HullReport {
 // Throws InputError for an unusable condition (a hull that does not float at it, bad values).
 HullReport makeHullReport(const geometry::TriMesh& hull, const geometry::MeshReport& mesh_report,
                           const std::vector<geometry::BilgeKeelSpec>& keels, const HullReportOptions& options);
+
+// Stations over the whole length of a hull with no floating condition (for drawing a hull whose
+// draft is not known): the hull frame is the earth frame, nothing is immersed.
+HullReport makeDryReport(const geometry::TriMesh& hull, const geometry::MeshReport& mesh_report, int stations,
+                         geometry::Spacing spacing);
 
 nlohmann::json hydrostaticsJson(const geometry::Hydrostatics& h, std::optional<double> kg, double rho);
 nlohmann::json reportJson(const HullReport& report);

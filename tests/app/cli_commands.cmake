@@ -29,6 +29,13 @@ if(png_size LESS 10000)
   message(FATAL_ERROR "render wrote a suspiciously small PNG (${png_size} bytes)")
 endif()
 
+# A hull of one's own without a draft is drawn dry (stations over its length, no waterline).
+file(WRITE ${WORK}/box.obj "v 0 -0.5 0\nv 4 -0.5 0\nv 0 0.5 0\nv 4 0.5 0\nv 0 -0.5 1\nv 4 -0.5 1\nv 0 0.5 1\nv 4 0.5 1\nf 1 3 4\nf 1 4 2\nf 5 6 8\nf 5 8 7\nf 1 2 6\nf 1 6 5\nf 3 7 8\nf 3 8 4\nf 1 5 7\nf 1 7 3\nf 2 4 8\nf 2 8 6\n")
+run(render_dry render --hull ${WORK}/box.obj --stations 5 --out ${WORK}/box.png --width 640 --height 400)
+if(NOT EXISTS ${WORK}/box.png)
+  message(FATAL_ERROR "render without a draft wrote no PNG")
+endif()
+
 run(slice slice --stations 5 --out ${WORK}/st.csv --json)
 string(JSON n LENGTH "${OUT}" stations)
 if(NOT n EQUAL 5)
@@ -43,6 +50,17 @@ string(JSON kg GET "${OUT}" kg_m)
 string(JSON rho GET "${OUT}" rho_kg_m3)
 if(NOT draft EQUAL 0.125 OR NOT kg EQUAL 0.14 OR NOT rho EQUAL 1025)
   message(FATAL_ERROR "case file / flag / --set precedence wrong: draft ${draft}, kg ${kg}, rho ${rho}")
+endif()
+
+# The shipped example case, with its mesh path pointed at the data set.
+if(EXISTS ${DATA}/hulls/DTC-scaled.stl.gz)
+  run(example_case hydrostatics ${CMAKE_CURRENT_LIST_DIR}/../../assets/cases/dtc_mashcon_hull.toml
+      --set hull.file=${DATA}/hulls/DTC-scaled.stl.gz --json)
+  string(JSON vol GET "${OUT}" volume_m3)
+  # Seed 001, Table 2: 0.2458 m^3 for the 1:89.11 model; 1% as the foundation issue asks.
+  if(vol LESS 0.2433 OR vol GREATER 0.2483)
+    message(FATAL_ERROR "DTC at 1:89.11: volume ${vol} m^3 is not within 1% of 0.2458 m^3")
+  endif()
 endif()
 
 # The foundation issue's done-when: hydrostatics of the DTC mesh as JSON.
