@@ -12,6 +12,7 @@ option(SSFSRVM_WERROR "Treat warnings as errors" OFF)
 option(SSFSRVM_BUILD_TESTS "Build the test suite" ON)
 option(SSFSRVM_BUILD_BENCH "Build the benchmarks" ON)
 option(SSFSRVM_BUILD_WORKBENCH "Build the GLFW desktop workbench" ON)
+option(SSFSRVM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 add_library(ssfsrvm_warnings INTERFACE)
 target_compile_options(ssfsrvm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

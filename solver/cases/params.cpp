@@ -219,8 +219,10 @@ void ParamTable::loadText(std::string_view text, const std::string& source_name)
   }
   // Walk every leaf; a table is a namespace, anything else a value for the key of its path.
   std::function<void(const toml::table&, const std::string&)> walk = [&](const toml::table& t, const std::string& prefix) {
-    for (const auto& [k, node] : t) {
-      const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    for (const auto& entry : t) {
+      const toml::node& node = entry.second;  // not a structured binding: lambdas below capture it
+      const std::string key =
+          prefix.empty() ? std::string(entry.first.str()) : prefix + "." + std::string(entry.first.str());
       const std::string where = fmt::format("{}:{}", source_name, node.source().begin.line);
       if (const auto* sub = node.as_table()) {
         walk(*sub, key);

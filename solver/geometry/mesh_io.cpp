@@ -136,25 +136,18 @@ LoadedHull importMesh(TriMesh mesh, const ImportOptions& options) {
   return out;
 }
 
-LoadedHull loadHull(const std::filesystem::path& file, const ImportOptions& options) {
-  if (!std::filesystem::exists(file)) throw InputError(file.string(), "no such file");
-  if (std::filesystem::is_directory(file)) throw InputError(file.string(), "is a directory, not a mesh file");
-  const std::string data = readMaybeGzip(file);
-  if (data.empty()) throw InputError(file.string(), "the file is empty");
-  std::filesystem::path inner = file;
-  if (lowerExtension(inner) == "gz") inner = inner.stem();
-  const std::string hint = lowerExtension(inner);
-
+TriMesh readMesh(const std::string& data, const std::string& format, const std::string& name) {
+  if (data.empty()) throw InputError(name, "the file is empty");
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
                          aiProcess_SortByPType;
-  const aiScene* scene = importer.ReadFileFromMemory(data.data(), data.size(), flags, hint.c_str());
+  const aiScene* scene = importer.ReadFileFromMemory(data.data(), data.size(), flags, format.c_str());
   if (!scene || !scene->mRootNode)
-    throw InputError(file.string(), fmt::format("cannot read it as a mesh ({})", importer.GetErrorString()));
+    throw InputError(name, fmt::format("cannot read it as a mesh ({})", importer.GetErrorString()));
 
   TriMesh mesh;
-  mesh.name = file.filename().string();
+  mesh.name = name;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* am = scene->mMeshes[m];
     const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
@@ -163,10 +156,23 @@ LoadedHull loadHull(const std::filesystem::path& file, const ImportOptions& opti
     for (unsigned f = 0; f < am->mNumFaces; ++f) {
       const aiFace& face = am->mFaces[f];
       if (face.mNumIndices != 3) continue;
+      bool valid = true;
+      for (unsigned k = 0; k < 3; ++k) valid = valid && face.mIndices[k] < am->mNumVertices;
+      if (!valid) throw InputError(name, fmt::format("face {} of mesh {} refers to a missing vertex", f, m));
       mesh.triangles.push_back({base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
     }
   }
-  if (mesh.triangles.empty()) throw InputError(file.string(), "the file holds no triangles");
+  if (mesh.triangles.empty()) throw InputError(name, "the file holds no triangles");
+  return mesh;
+}
+
+LoadedHull loadHull(const std::filesystem::path& file, const ImportOptions& options) {
+  if (!std::filesystem::exists(file)) throw InputError(file.string(), "no such file");
+  if (std::filesystem::is_directory(file)) throw InputError(file.string(), "is a directory, not a mesh file");
+  std::filesystem::path inner = file;
+  if (lowerExtension(inner) == "gz") inner = inner.stem();
+  TriMesh mesh = readMesh(readMaybeGzip(file), lowerExtension(inner), file.string());
+  mesh.name = file.filename().string();
   return importMesh(std::move(mesh), options);
 }
 

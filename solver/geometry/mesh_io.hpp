@@ -31,6 +31,10 @@ struct LoadedHull {
 // for an unreadable or empty file, a mesh with no triangles, non-finite coordinates, or bad options.
 LoadedHull loadHull(const std::filesystem::path& file, const ImportOptions& options = {});
 
+// Parses mesh data already in memory; `format` is the file extension assimp should assume
+// ("stl", "obj", "ply", ...), `name` names the source in errors.
+TriMesh readMesh(const std::string& data, const std::string& format, const std::string& name);
+
 // Applies scale, axis mapping, offset and (auto) mirroring to a mesh already in memory.
 LoadedHull importMesh(TriMesh mesh, const ImportOptions& options);
 

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Runs the libFuzzer targets for a given time each and keeps what they find.
+#   scripts/fuzz.sh [SECONDS] [case_file|mesh ...]     (default: 600 s, both targets)
+# Builds the `fuzz` preset (clang, ASan + UBSan). New corpus entries go to build/fuzz/corpus/<target>;
+# Leak detection is off: libassimp leaks on some malformed files, which is not ours to fix.
+# A crash input is written to build/fuzz/crash-*: copy it into tests/fuzz/corpus/<target>/ once fixed,
+# and the ctest replay keeps it as a regression test.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-600}
+shift || true
+targets=("$@")
+((${#targets[@]})) || targets=(case_file mesh)
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz
+for t in "${targets[@]}"; do
+  work=build/fuzz/corpus/$t
+  mkdir -p "$work"
+  echo "fuzz: $t for ${seconds}s"
+  (cd build/fuzz && ./bin/fuzz_"$t" -max_total_time="$seconds" -max_len=8192 -print_final_stats=1 \
+      -detect_leaks=0 -artifact_prefix=crash-"$t"- "../../$work" "../../tests/fuzz/corpus/$t")
+done

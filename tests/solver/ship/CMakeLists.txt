@@ -1,0 +1,1 @@
+ssfsrvm_add_gtest(test_solver_ship SOURCES test_equation_of_motion.cpp LIBS ssfsrvm_solver)
