@@ -20,6 +20,12 @@ target_include_directories(test_solver_shared_hulls PRIVATE ${CMAKE_SOURCE_DIR}/
 ssfsrvm_add_gtest(test_solver_cases
   SOURCES cases/test_hull_report.cpp cases/test_params.cpp
   LIBS ${SOLVER_TEST_LIBS})
+
+# The worker-thread runner; label `threads` so the tsan preset can run exactly these.
+ssfsrvm_add_gtest(test_solver_runner
+  SOURCES cases/test_runner.cpp
+  LIBS ${SOLVER_TEST_LIBS} Threads::Threads
+  LABELS threads)
 target_include_directories(test_solver_cases PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 
 # The solver library must stay free of GL, ImGui and GLFW: check what its link interface pulls in.
