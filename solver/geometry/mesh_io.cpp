@@ -9,6 +9,9 @@
 #include <cstring>
 #include <fmt/format.h>
 #include <fstream>
+#include <iterator>
+#include <sstream>
+#include <vector>
 #include <unordered_map>
 
 #include "solver/common/error.hpp"
@@ -136,8 +139,56 @@ LoadedHull importMesh(TriMesh mesh, const ImportOptions& options) {
   return out;
 }
 
+namespace {
+
+// assimp's PLY reader can loop for ever on a malformed header (found by fuzzing), so the header
+// is checked here first, strictly, against the PLY format (Turk, "The PLY polygon file format").
+void checkPlyHeader(const std::string& data, const std::string& name) {
+  static const char* const types[] = {"char", "uchar", "short", "ushort", "int", "uint", "float", "double",
+                                      "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
+  auto isType = [](const std::string& t) {
+    return std::find(std::begin(types), std::end(types), t) != std::end(types);
+  };
+  std::istringstream in(data);
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string x; words >> x;) w.push_back(x);
+    const std::string where = fmt::format("{}:{}", name, number);
+    if (number == 1) {
+      if (line != "ply") throw InputError(where, "a PLY file must start with the line 'ply'");
+      continue;
+    }
+    if (w.empty()) throw InputError(where, "empty line in the PLY header");
+    const std::string& key = w[0];
+    if (key == "end_header") return;
+    if (key == "comment" || key == "obj_info") continue;
+    if (key == "format") {
+      if (w.size() != 3 || (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian"))
+        throw InputError(where, "malformed PLY format line: '" + line + "'");
+    } else if (key == "element") {
+      if (w.size() != 3 || w[2].find_first_not_of("0123456789") != std::string::npos || w[2].size() > 10)
+        throw InputError(where, "malformed PLY element line (element NAME COUNT): '" + line + "'");
+    } else if (key == "property") {
+      const bool scalar = w.size() == 3 && isType(w[1]);
+      const bool list = w.size() == 5 && w[1] == "list" && isType(w[2]) && isType(w[3]);
+      if (!scalar && !list) throw InputError(where, "malformed PLY property line: '" + line + "'");
+    } else {
+      throw InputError(where, "unknown PLY header keyword '" + key + "'");
+    }
+  }
+  throw InputError(name, "the PLY header has no end_header line");
+}
+
+}  // namespace
+
 TriMesh readMesh(const std::string& data, const std::string& format, const std::string& name) {
   if (data.empty()) throw InputError(name, "the file is empty");
+  if (format == "ply" || data.rfind("ply", 0) == 0) checkPlyHeader(data, name);
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
