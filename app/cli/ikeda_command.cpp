@@ -1,8 +1,180 @@
-// Placeholder: registers nothing until the ikeda command lands.
+// `ssfsrvm ikeda [CASE.toml] --amplitude DEG ...`: Ikeda's component roll damping of a hull from its
+// own stations (solver/analysis/ikeda.hpp): friction, eddy, lift, wave and bilge-keel components as
+// B44 [N m s] and B_hat, the total and the equivalent linear damping ratio; --sweep gives B1, B2.
+#include <cmath>
+#include <fmt/format.h>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
 #include "app/cli/commands.hpp"
+#include "app/cli/hull_options.hpp"
+#include "solver/analysis/ikeda.hpp"
+#include "solver/common/error.hpp"
+#include "solver/geometry/hydrostatics.hpp"
 
 namespace ssfsrvm::app {
 
-void addIkedaCommand(CLI::App&, Runner&) {}
+namespace {
+
+struct IkedaCliOptions {
+  std::optional<double> amplitude_deg, period, omega, kxx, lpp;
+  double speed = 0, nu = 1.14e-6, g = 9.81;
+  int stations = 41;
+  std::string sweep, wave = "strip";
+  bool json = false;
+};
+
+std::vector<double> parseSweep(const std::string& spec) {
+  auto num = [&](const std::string& s) {
+    try {
+      std::size_t used = 0;
+      const double v = std::stod(s, &used);
+      if (used != s.size()) throw std::invalid_argument(s);
+      return v;
+    } catch (const std::exception&) {
+      throw InputError("--sweep", fmt::format("'{}' is not a number (use a:step:b in degrees)", s));
+    }
+  };
+  std::stringstream ss(spec);
+  std::string a, st, b;
+  std::getline(ss, a, ':');
+  std::getline(ss, st, ':');
+  std::getline(ss, b, ':');
+  const double lo = num(a), step = num(st), hi = num(b);
+  if (!(lo > 0) || !(step > 0) || hi < lo) throw InputError("--sweep", fmt::format("'{}' is not a range a:step:b (deg, a > 0)", spec));
+  std::vector<double> out;
+  for (int k = 0; lo + k * step <= hi + 1e-9 * step; ++k) out.push_back((lo + k * step) * M_PI / 180.0);
+  return out;
+}
+
+void printComponents(const analysis::IkedaHull& h, const analysis::IkedaCondition& c, const analysis::IkedaComponents& b) {
+  auto row = [&](const char* name, double v) {
+    fmt::print("  {:<22} {:14.6g} N m s   B_hat {:.6f}\n", name, v, analysis::bHat(h, v));
+  };
+  fmt::print("amplitude {:.3f} deg, omega {:.5f} rad/s (T {:.4f} s), speed {:.4f} m/s (Fn {:.4f})\n",
+             c.amplitude * 180 / M_PI, c.omega, 2 * M_PI / c.omega, c.speed, c.speed / std::sqrt(h.g * h.lpp));
+  row("friction", b.friction);
+  row("eddy", b.eddy);
+  row("lift", b.lift);
+  row("wave", b.wave);
+  row("bilge keel normal", b.bk_normal);
+  row("bilge keel hull", b.bk_hull);
+  row("total", b.total());
+  fmt::print("  equivalent damping ratio zeta {:.5f}\n", analysis::dampingRatio(h, b.total(), c.omega));
+}
+
+}  // namespace
+
+void addIkedaCommand(CLI::App& app, Runner& run) {
+  auto* cmd = app.add_subcommand(
+      "ikeda",
+      "Ikeda's component roll damping from the hull's own stations: friction (Kato, speed factor), eddy (Lewis "
+      "sections), lift, wave (the stations' 2-D radiation, or the Kawahara-Maekawa-Ikeda fit, with Ikeda's speed factor), bilge keels (normal force, hull "
+      "pressure). Needs the draft (or mass) and KG; OG = draft - KG (G below the waterline positive)");
+  static HullOptions hull;
+  static ConditionOptions cond;
+  static IkedaCliOptions o;
+  addCaseFile(*cmd, hull, cond);
+  addHullOptions(*cmd, hull);
+  addConditionOptions(*cmd, cond);
+  cmd->add_option("--amplitude", o.amplitude_deg, "Roll amplitude (deg)");
+  auto* per = cmd->add_option("--period", o.period, "Roll period (s)");
+  cmd->add_option("--omega", o.omega, "Roll frequency (rad/s)")->excludes(per);
+  cmd->add_option("--kxx", o.kxx,
+                  "Roll radius of gyration incl. added inertia (m) for the default frequency sqrt(g GM)/kxx; "
+                  "default 0.4 B");
+  cmd->add_option("--speed", o.speed, "Ship speed (m/s)")->capture_default_str();
+  cmd->add_option("--sweep", o.sweep, "Amplitudes a:step:b (deg): B44 over amplitude and the fit B1, B2");
+  cmd->add_option("--wave", o.wave,
+                  "Zero-speed wave model: strip (the stations' 2-D roll radiation about G) or kmi (the "
+                  "Kawahara-Maekawa-Ikeda fit)")
+      ->check(CLI::IsMember({"strip", "kmi"}))
+      ->capture_default_str();
+  cmd->add_option("--lpp", o.lpp, "Length between perpendiculars (m); default: the waterline length");
+  cmd->add_option("--nu", o.nu, "Kinematic viscosity (m^2/s)")->capture_default_str();
+  cmd->add_option("--g", o.g, "Gravity (m/s^2)")->capture_default_str();
+  cmd->add_option("--ikeda-stations", o.stations, "Number of stations of the strip sums")
+      ->check(CLI::Range(5, 1000))
+      ->capture_default_str();
+  cmd->add_flag("--json", o.json,
+                "Print JSON: components.{friction,eddy,lift,wave,bilge_keel_normal,bilge_keel_hull}.{B44_Nms,B_hat}, "
+                "total, zeta, hull, (sweep, B1_Nms, B2_Nms2)");
+  addSetOption(*cmd, hull, cond);
+  cmd->callback([&run] {
+    run = [] {
+      const ResolvedHull r = resolveHull(hull, cond);
+      if (!r.condition.kg) throw InputError("ikeda", "give --kg (the roll axis is taken through G)");
+      double draft = 0;
+      if (r.condition.draft) {
+        draft = *r.condition.draft;
+      } else if (r.condition.mass) {
+        const geometry::HydrostaticModel model(r.loaded.mesh);
+        const auto box = r.loaded.mesh.bounds();
+        geometry::FloatingPosition start{0.5 * (box.lo.z() + box.hi.z()), 0, 0, 0.5 * (box.lo.x() + box.hi.x())};
+        draft = geometry::draftForVolume(model, *r.condition.mass / r.condition.rho, start);
+      } else {
+        throw InputError("ikeda", "give --draft or --mass");
+      }
+      if (std::abs(r.condition.heel) > 0 || std::abs(r.condition.trim) > 0)
+        std::cerr << "warning: ikeda: heel and trim are ignored (upright, even keel)\n";
+      analysis::IkedaHull h = analysis::ikedaHullFromMesh(r.loaded.mesh, draft, *r.condition.kg, r.keels,
+                                                                o.stations, o.lpp.value_or(0), r.condition.rho,
+                                                                o.nu, o.g);
+      h.wave_model = o.wave == "kmi" ? analysis::WaveModel::KawaharaFit : analysis::WaveModel::Strip2D;
+      for (const auto& w : h.warnings) std::cerr << "warning: " << w << "\n";
+      if (!(h.gm > 0)) throw InputError("ikeda", fmt::format("GM = {:.4f} m is not positive", h.gm));
+      double omega = 0;
+      if (o.omega) omega = *o.omega;
+      else if (o.period) omega = 2 * M_PI / *o.period;
+      else omega = std::sqrt(o.g * h.gm) / o.kxx.value_or(0.4 * h.beam);
+      if (!(omega > 0)) throw InputError("ikeda", "the roll frequency must be positive");
+      if (!o.amplitude_deg && o.sweep.empty()) throw InputError("ikeda", "give --amplitude DEG or --sweep a:step:b");
+      nlohmann::json j;
+      if (o.amplitude_deg) {
+        const analysis::IkedaCondition c{*o.amplitude_deg * M_PI / 180.0, omega, o.speed};
+        const analysis::IkedaComponents b = analysis::ikedaDamping(h, c);
+        if (o.json) j = analysis::ikedaJson(h, c, b);
+        else printComponents(h, c, b);
+      }
+      if (!o.sweep.empty()) {
+        const analysis::IkedaSweep s = analysis::ikedaSweep(h, omega, o.speed, parseSweep(o.sweep));
+        if (o.json) {
+          nlohmann::json a = nlohmann::json::array();
+          for (std::size_t k = 0; k < s.amplitude.size(); ++k) {
+            const double t = s.components[k].total();
+            a.push_back({{"amplitude_deg", s.amplitude[k] * 180 / M_PI},
+                         {"B44_Nms", t},
+                         {"B_hat", analysis::bHat(h, t)},
+                         {"zeta", analysis::dampingRatio(h, t, omega)},
+                         {"eddy_Nms", s.components[k].eddy},
+                         {"friction_Nms", s.components[k].friction},
+                         {"wave_Nms", s.components[k].wave},
+                         {"lift_Nms", s.components[k].lift},
+                         {"bilge_keel_Nms", s.components[k].bk_normal + s.components[k].bk_hull}});
+          }
+          const double root = std::sqrt(h.beam / (2 * h.g)), scale = h.rho * h.volume * h.beam * h.beam;
+          j["sweep"] = a;
+          j["B1_Nms"] = s.b1;
+          j["B2_Nms2"] = s.b2;
+          j["B1_hat"] = s.b1 / scale * root;
+          j["B2_hat"] = s.b2 / scale;
+          j["omega_rad_s"] = omega;
+          if (!o.amplitude_deg) j["hull"] = analysis::ikedaJson(h, {s.amplitude.front(), omega, o.speed}, s.components.front())["hull"];
+        } else {
+          fmt::print("\n{:>10} {:>14} {:>10} {:>9}\n", "ampl_deg", "B44_Nms", "B_hat", "zeta");
+          for (std::size_t k = 0; k < s.amplitude.size(); ++k) {
+            const double t = s.components[k].total();
+            fmt::print("{:10.3f} {:14.6g} {:10.6f} {:9.5f}\n", s.amplitude[k] * 180 / M_PI, t, analysis::bHat(h, t),
+                       analysis::dampingRatio(h, t, omega));
+          }
+          fmt::print("B_eq = B1 + 8/(3 pi) omega phi_a B2:  B1 {:.6g} N m s, B2 {:.6g} N m s^2\n", s.b1, s.b2);
+        }
+      }
+      if (o.json) std::cout << j.dump(2) << "\n";
+      return 0;
+    };
+  });
+}
 
 }  // namespace ssfsrvm::app

@@ -1,1 +1,1 @@
-target_sources(ssfsrvm_solver PRIVATE equation_of_motion.cpp)
+target_sources(ssfsrvm_solver PRIVATE equation_of_motion.cpp planes.cpp)

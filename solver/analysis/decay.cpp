@@ -1,0 +1,364 @@
+#include "solver/analysis/decay.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <numeric>
+
+#include "solver/analysis/csv.hpp"
+#include "solver/common/error.hpp"
+
+namespace ssfsrvm::analysis {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+// Vertex of the least-squares parabola through the samples [lo, hi] (times centred on t[c]).
+// Returns false when the fit has no extremum of the expected sign inside the window.
+bool parabolaVertex(const std::vector<double>& t, const std::vector<double>& x, std::size_t lo, std::size_t hi,
+                    std::size_t c, int sign, double& t_out, double& x_out) {
+  double s[5] = {0, 0, 0, 0, 0}, r[3] = {0, 0, 0};
+  const double t0 = t[c];
+  for (std::size_t i = lo; i <= hi; ++i) {
+    const double tau = t[i] - t0;
+    double p = 1;
+    for (int k = 0; k < 5; ++k) {
+      s[k] += p;
+      if (k < 3) r[k] += p * x[i];
+      p *= tau;
+    }
+  }
+  // Normal equations [s0 s1 s2; s1 s2 s3; s2 s3 s4] (a, b, c) = r, by Cramer's rule.
+  const double m[3][3] = {{s[0], s[1], s[2]}, {s[1], s[2], s[3]}, {s[2], s[3], s[4]}};
+  auto det3 = [](const double a[3][3]) {
+    return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+           a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+  };
+  const double d = det3(m);
+  if (!(std::abs(d) > 0)) return false;
+  double coef[3];
+  for (int k = 0; k < 3; ++k) {
+    double mk[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) mk[i][j] = j == k ? r[i] : m[i][j];
+    coef[k] = det3(mk) / d;
+  }
+  const double a = coef[0], b = coef[1], cc = coef[2];
+  if (!(cc * sign < 0)) return false;
+  const double tau = -b / (2 * cc);
+  if (tau < t[lo] - t0 || tau > t[hi] - t0) return false;
+  t_out = t0 + tau;
+  x_out = a + b * tau + cc * tau * tau;
+  return true;
+}
+
+}  // namespace
+
+DecayRecord readDecayRecord(const std::string& file, const std::string& time_column, const std::string& roll_column,
+                            double roll_scale) {
+  const Table table = readTable(file);
+  DecayRecord rec;
+  rec.source = file;
+  rec.t = table.numbers(time_column);
+  rec.phi = table.numbers(roll_column);
+  for (double& p : rec.phi) p *= roll_scale;
+  for (std::size_t i = 1; i < rec.t.size(); ++i)
+    if (!(rec.t[i] > rec.t[i - 1]))
+      throw InputError(fmt::format("{}:{}", file, table.line(i)),
+                       fmt::format("column '{}': time {} does not increase (previous {})", time_column, rec.t[i],
+                                   rec.t[i - 1]));
+  return rec;
+}
+
+DecayResult::Summary DecayResult::firstCycles(int n) const {
+  if (n < 1 || static_cast<std::size_t>(2 * n) >= extrema.size() || static_cast<std::size_t>(2 * n - 2) >= cycles.size())
+    throw InputError("decay", fmt::format("{} full cycles asked for, the record has {}", n,
+                                          extrema.empty() ? 0 : (extrema.size() - 1) / 2));
+  Summary s;
+  s.cycles = n;
+  s.period = (extrema[static_cast<std::size_t>(2 * n)].t - extrema[0].t) / n;
+  for (int k = 0; k < n; ++k) {
+    const DecayStep& c = cycles[static_cast<std::size_t>(2 * k)];
+    s.log_decrement += c.log_decrement / n;
+    s.zeta += c.zeta / n;
+    s.amplitude += c.amplitude / n;
+  }
+  return s;
+}
+
+DecayResult analyseDecay(const DecayRecord& rec, const DecayOptions& opt, const std::optional<ShipParticulars>& ship) {
+  const std::string& where = rec.source.empty() ? std::string("decay record") : rec.source;
+  if (rec.t.size() != rec.phi.size()) throw InputError(where, "time and roll have different lengths");
+  // The window.
+  std::vector<double> t, x;
+  for (std::size_t i = 0; i < rec.t.size(); ++i) {
+    if (opt.t_start && rec.t[i] < *opt.t_start) continue;
+    if (opt.t_end && rec.t[i] > *opt.t_end) continue;
+    if (!t.empty() && !(rec.t[i] > t.back()))
+      throw InputError(where, fmt::format("time {} s (sample {}) does not increase", rec.t[i], i + 1));
+    t.push_back(rec.t[i]);
+    x.push_back(rec.phi[i]);
+  }
+  if (t.size() < 20) throw InputError(where, fmt::format("too few samples ({}) in the analysis window", t.size()));
+  const std::size_t n = t.size();
+
+  DecayResult res;
+  res.ship = ship;
+  // Noise: the second difference of a smooth signal sampled finely is tiny; that of white noise of
+  // deviation s has deviation s sqrt(6).
+  {
+    std::vector<double> d2;
+    d2.reserve(n);
+    for (std::size_t i = 1; i + 1 < n; ++i) d2.push_back(std::abs(x[i + 1] - 2 * x[i] + x[i - 1]));
+    res.noise = 1.4826 * median(d2) / std::sqrt(6.0);  // robust (MAD-like) estimate
+    double ms = 0;
+    for (double v : d2) ms += v * v;
+    res.noise = std::max(res.noise, 0.5 * std::sqrt(ms / static_cast<double>(d2.size()) / 6.0));
+  }
+  // Rough offset and the start: the largest excursion, unless a start time was given.
+  const double c0 = median(x);
+  std::size_t start = 0;
+  double a_max = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (std::abs(x[i] - c0) > a_max) { a_max = std::abs(x[i] - c0); start = i; }
+  if (opt.t_start) {
+    // First lobe after t_start: start where the signal first reaches a tenth of the largest excursion.
+    start = 0;
+  }
+  const double hysteresis = std::max(8 * res.noise, 0.02 * a_max);
+  res.min_amplitude = opt.min_amplitude > 0 ? opt.min_amplitude : std::max(0.1 * a_max, 50 * res.noise);
+
+  // Lobes between hysteresis crossings; the extreme sample of each.
+  std::vector<std::size_t> rough;
+  {
+    int sign = x[start] - c0 >= 0 ? 1 : -1;
+    if (opt.t_start) {
+      std::size_t i = 0;
+      while (i < n && std::abs(x[i] - c0) < hysteresis) ++i;
+      if (i == n) throw InputError(where, "the record does not oscillate in the analysis window");
+      start = i;
+      sign = x[i] - c0 >= 0 ? 1 : -1;
+    }
+    std::size_t best = start;
+    for (std::size_t i = start; i < n; ++i) {
+      const double v = sign * (x[i] - c0);
+      if (v > sign * (x[best] - c0)) best = i;
+      if (v < -hysteresis) {
+        rough.push_back(best);
+        sign = -sign;
+        best = i;
+      }
+    }
+    // The last lobe is complete only if the signal has come back through the hysteresis band
+    // (handled above); an open last lobe is dropped.
+  }
+  if (rough.size() < 3) throw InputError(where, fmt::format("too few cycles: {} extrema found", rough.size()));
+  std::vector<double> spacing;
+  for (std::size_t k = 1; k < rough.size(); ++k) spacing.push_back(t[rough[k]] - t[rough[k - 1]]);
+  const double half_period = median(spacing);
+  const double dt = (t.back() - t.front()) / static_cast<double>(n - 1);
+  const auto hw = static_cast<std::size_t>(std::max(2.0, std::round(0.2 * half_period / dt)));
+
+  // A first lobe that starts at the edge of the window while the roll is still moving (a window
+  // opened mid-swing) has no true extremum: drop it. A record that starts at rest keeps it.
+  if (rough.front() + 2 < n && rough.front() <= 1) {
+    const double slope = std::abs(x[rough.front() + 2] - x[rough.front()]) / (t[rough.front() + 2] - t[rough.front()]);
+    const double amp = std::abs(x[rough.front()] - c0);
+    if (slope > 0.2 * amp * kPi / half_period) rough.erase(rough.begin());
+  }
+  if (rough.size() < 3) throw InputError(where, fmt::format("too few cycles: {} extrema found", rough.size()));
+  // Refine each extremum by a local parabola (recentred once on its vertex).
+  std::vector<double> te, xe;
+  for (std::size_t k = 0; k < rough.size(); ++k) {
+    const int sign = x[rough[k]] - c0 >= 0 ? 1 : -1;
+    std::size_t c = rough[k];
+    double tv = t[c], xv = x[c];
+    for (int pass = 0; pass < 2; ++pass) {
+      const std::size_t lo = c > hw ? c - hw : 0, hi = std::min(n - 1, c + hw);
+      double tt = 0, xx = 0;
+      if (!parabolaVertex(t, x, lo, hi, c, sign, tt, xx)) break;
+      tv = tt;
+      xv = xx;
+      const auto nearest = std::lower_bound(t.begin(), t.end(), tv);
+      const auto ci = static_cast<std::size_t>(nearest - t.begin());
+      c = std::min(n - 1, ci);
+    }
+    te.push_back(tv);
+    xe.push_back(xv);
+  }
+  // Local offsets: c with (c - e1)^2 = (e0 - c)(e2 - c) for each triple, then smoothed.
+  const std::size_t m = te.size();
+  std::vector<double> local(m, 0.0), have(m, 0.0);
+  for (std::size_t k = 1; k + 1 < m; ++k) {
+    const double e0 = xe[k - 1], e1 = xe[k], e2 = xe[k + 1];
+    const double den = e0 + e2 - 2 * e1;
+    if (std::abs(den) > 1e-12) {
+      const double c = (e0 * e2 - e1 * e1) / den;
+      // Reject estimates outside the middle of the triple (noise at small amplitude).
+      if (c > std::min(e0, e1) + 0.25 * std::abs(e0 - e1) && c < std::max(e0, e1) - 0.25 * std::abs(e0 - e1)) {
+        local[k] = c;
+        have[k] = 1;
+      }
+    }
+  }
+  std::vector<double> offset(m, c0);
+  {
+    for (std::size_t k = 0; k < m; ++k) {
+      double s = 0, w = 0;
+      for (std::size_t j = k >= 2 ? k - 2 : 0; j <= std::min(m - 1, k + 2); ++j) {
+        s += have[j] * local[j];
+        w += have[j];
+      }
+      if (w > 0) offset[k] = s / w;
+    }
+  }
+  // Cut at the minimum amplitude and at the asked number of cycles.
+  std::size_t keep = 0;
+  while (keep < m && std::abs(xe[keep] - offset[keep]) >= res.min_amplitude) ++keep;
+  if (opt.cycles > 0) keep = std::min(keep, static_cast<std::size_t>(2 * opt.cycles + 1));
+  if (keep < 5)
+    throw InputError(where, fmt::format("too few cycles: {} usable extrema above {:.4g} deg (need at least 5, two "
+                                        "full cycles)",
+                                        keep, res.min_amplitude * 180 / kPi));
+  for (std::size_t k = 0; k < keep; ++k) {
+    res.extrema.push_back({te[k], xe[k], std::abs(xe[k] - offset[k])});
+    res.offset += offset[k] / static_cast<double>(keep);
+  }
+  const auto& e = res.extrema;
+  const std::size_t full = (keep - 1) / 2;
+  res.period = (e[2 * full].t - e[0].t) / static_cast<double>(full);
+  res.omega_d = 2 * kPi / res.period;
+
+  auto zetaOf = [](double delta_cycle) { return delta_cycle / std::sqrt(4 * kPi * kPi + delta_cycle * delta_cycle); };
+  for (std::size_t k = 0; k + 1 < keep; ++k) {
+    DecayStep s;
+    s.t = e[k].t;
+    s.amplitude = 0.5 * (e[k].amplitude + e[k + 1].amplitude);
+    s.log_decrement = std::log(e[k].amplitude / e[k + 1].amplitude);
+    s.zeta = zetaOf(2 * s.log_decrement);
+    s.period = 2 * (e[k + 1].t - e[k].t);
+    res.half_cycles.push_back(s);
+    res.zeta_mean += s.zeta;
+  }
+  res.zeta_mean /= static_cast<double>(res.half_cycles.size());
+  res.omega0 = res.omega_d / std::sqrt(std::max(1e-6, 1 - res.zeta_mean * res.zeta_mean));
+  for (std::size_t k = 0; k + 2 < keep; ++k) {
+    DecayStep s;
+    s.t = e[k].t;
+    s.amplitude = 0.5 * (e[k].amplitude + e[k + 2].amplitude);
+    s.log_decrement = std::log(e[k].amplitude / e[k + 2].amplitude);
+    s.zeta = zetaOf(s.log_decrement);
+    s.period = e[k + 2].t - e[k].t;
+    res.cycles.push_back(s);
+  }
+  // p_eq = p1 + p2 (8/(3 pi)) omega0 phi_a, least squares over the half cycles.
+  {
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    const auto cnt = static_cast<double>(res.half_cycles.size());
+    for (auto& s : res.half_cycles) {
+      s.p_eq = 2 * s.zeta * res.omega0;
+      const double xv = 8.0 / (3 * kPi) * res.omega0 * s.amplitude;
+      sx += xv;
+      sy += s.p_eq;
+      sxx += xv * xv;
+      sxy += xv * s.p_eq;
+    }
+    for (auto& s : res.cycles) s.p_eq = 2 * s.zeta * res.omega0;
+    const double den = cnt * sxx - sx * sx;
+    if (den > 1e-14 * cnt * sxx) {
+      res.p2 = (cnt * sxy - sx * sy) / den;
+      res.p1 = (sy - res.p2 * sx) / cnt;
+    } else {  // a single amplitude: linear damping only
+      res.p2 = 0;
+      res.p1 = sy / cnt;
+    }
+  }
+  if (ship) {
+    if (!(ship->volume > 0) || !(ship->gm > 0) || !(ship->beam > 0) || !(ship->rho > 0) || !(ship->g > 0))
+      throw InputError(where, "volume, GM, beam, rho and g must all be positive");
+    const double c = ship->rho * ship->g * ship->volume * ship->gm;
+    const double inertia = c / (res.omega0 * res.omega0);
+    const double scale = ship->rho * ship->volume * ship->beam * ship->beam;
+    const double root = std::sqrt(ship->beam / (2 * ship->g));
+    res.inertia = inertia;
+    res.b1 = res.p1 * inertia;
+    res.b2 = res.p2 * inertia;
+    res.b1_hat = *res.b1 / scale * root;
+    res.b2_hat = *res.b2 / scale;
+    res.omega0_hat = res.omega0 * root;
+    for (auto* list : {&res.half_cycles, &res.cycles})
+      for (auto& s : *list) {
+        s.b_eq = s.p_eq * inertia;
+        s.b_eq_hat = *s.b_eq / scale * root;
+      }
+  }
+  return res;
+}
+
+nlohmann::json decayJson(const DecayResult& r) {
+  using nlohmann::json;
+  auto opt = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
+  auto steps = [&](const std::vector<DecayStep>& list) {
+    json a = json::array();
+    for (const auto& s : list)
+      a.push_back({{"t_s", s.t},
+                   {"amplitude_rad", s.amplitude},
+                   {"amplitude_deg", s.amplitude * 180 / kPi},
+                   {"log_decrement", s.log_decrement},
+                   {"zeta", s.zeta},
+                   {"period_s", s.period},
+                   {"p_eq_1_s", s.p_eq},
+                   {"B_eq_Nms", opt(s.b_eq)},
+                   {"B_eq_hat", opt(s.b_eq_hat)}});
+    return a;
+  };
+  json j;
+  j["period_s"] = r.period;
+  j["natural_period_s"] = 2 * kPi / r.omega0;
+  j["omega_d_rad_s"] = r.omega_d;
+  j["omega0_rad_s"] = r.omega0;
+  j["offset_rad"] = r.offset;
+  j["offset_deg"] = r.offset * 180 / kPi;
+  j["noise_rad"] = r.noise;
+  j["min_amplitude_deg"] = r.min_amplitude * 180 / kPi;
+  j["zeta_mean"] = r.zeta_mean;
+  json ld = json::array(), amp = json::array(), zeta = json::array(), bh = json::array();
+  for (const auto& s : r.half_cycles) {
+    ld.push_back(s.log_decrement);
+    amp.push_back(s.amplitude * 180 / kPi);
+    zeta.push_back(s.zeta);
+    bh.push_back(opt(s.b_eq_hat));
+  }
+  j["log_decrement"] = ld;  // per half cycle, ln(|phi_k| / |phi_k+1|)
+  j["amplitude_deg"] = amp;  // mean amplitude of each half cycle
+  j["zeta"] = zeta;
+  j["B_eq_hat"] = bh;
+  j["half_cycles"] = steps(r.half_cycles);
+  j["cycles"] = steps(r.cycles);
+  json ex = json::array();
+  for (const auto& e : r.extrema) ex.push_back({{"t_s", e.t}, {"roll_rad", e.phi}, {"amplitude_rad", e.amplitude}});
+  j["extrema"] = ex;
+  j["model"] = "(I+A) phi'' + B1 phi' + B2 phi'|phi'| + C phi = 0; B_eq = B1 + 8/(3 pi) omega phi_a B2";
+  j["p1_1_s"] = r.p1;
+  j["p2"] = r.p2;
+  j["inertia_kgm2"] = opt(r.inertia);
+  j["B1_Nms"] = opt(r.b1);
+  j["B2_Nms2"] = opt(r.b2);
+  j["B1_hat"] = opt(r.b1_hat);
+  j["B2_hat"] = opt(r.b2_hat);
+  j["omega0_hat"] = opt(r.omega0_hat);
+  if (r.ship)
+    j["ship"] = {{"volume_m3", r.ship->volume}, {"gm_m", r.ship->gm}, {"beam_m", r.ship->beam},
+                 {"rho_kg_m3", r.ship->rho}, {"g_m_s2", r.ship->g}};
+  return j;
+}
+
+}  // namespace ssfsrvm::analysis

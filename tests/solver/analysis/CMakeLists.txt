@@ -1,0 +1,9 @@
+ssfsrvm_add_gtest(test_solver_analysis
+  SOURCES
+    test_csv.cpp
+    test_decay.cpp
+    test_ikeda.cpp
+    test_radiation2d.cpp
+  LIBS ssfsrvm_solver
+  LABELS analysis)
+target_include_directories(test_solver_analysis PRIVATE ${CMAKE_SOURCE_DIR}/tests)
