@@ -11,6 +11,7 @@ seconds=${1:-600}
 shift || true
 targets=("$@")
 ((${#targets[@]})) || targets=(case_file mesh)
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0}  # see the note on libassimp above
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz
 for t in "${targets[@]}"; do
