@@ -1,4 +1,5 @@
 target_sources(ssfsrvm_solver PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/ensemble.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/csv.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/decay.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/ikeda.cpp

@@ -1,5 +1,7 @@
 #include "solver/analysis/decay.hpp"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -234,7 +236,19 @@ DecayResult analyseDecay(const DecayRecord& rec, const DecayOptions& opt, const 
   }
   const auto& e = res.extrema;
   const std::size_t full = (keep - 1) / 2;
-  res.period = (e[2 * full].t - e[0].t) / static_cast<double>(full);
+  // Period from a least-squares line through all extremum times (t_k = t_0 + k T/2), not from the
+  // first and last alone, so that no single noisy extremum (the first one sits at the record's
+  // edge) sets it.
+  {
+    double sk = 0, st = 0, skk = 0, skt = 0;
+    const std::size_t used = 2 * full + 1;
+    for (std::size_t k = 0; k < used; ++k) {
+      const double kk = static_cast<double>(k);
+      sk += kk; st += e[k].t; skk += kk * kk; skt += kk * e[k].t;
+    }
+    const double cnt = static_cast<double>(used);
+    res.period = 2 * (cnt * skt - sk * st) / (cnt * skk - sk * sk);
+  }
   res.omega_d = 2 * kPi / res.period;
 
   auto zetaOf = [](double delta_cycle) { return delta_cycle / std::sqrt(4 * kPi * kPi + delta_cycle * delta_cycle); };
@@ -259,27 +273,61 @@ DecayResult analyseDecay(const DecayRecord& rec, const DecayOptions& opt, const 
     s.period = e[k + 2].t - e[k].t;
     res.cycles.push_back(s);
   }
-  // p_eq = p1 + p2 (8/(3 pi)) omega0 phi_a, least squares over the half cycles.
+  for (auto* list : {&res.half_cycles, &res.cycles})
+    for (auto& s : *list) s.p_eq = 2 * s.zeta * res.omega0;
+  // p1 and p2 from the amplitude envelope. Energy-equivalent linearisation gives
+  //   dA/dt = -(p1 / 2) A - (4 / (3 pi)) p2 omega0 A^2,
+  // whose solution is A(t) = p1 A0 q / (p1 + k A0 (1 - q)), q = exp(-p1 (t - t0) / 2),
+  // k = (8 / (3 pi)) p2 omega0. Fitting A(t) to the extrema (Gauss-Newton on A0, p1, p2) puts the
+  // noise in the amplitudes only; a straight line through the half-cycle decrements against their
+  // mean amplitudes would share each extremum's error between both axes and bias p1 and p2.
   {
+    const double t0 = e.front().t, w = res.omega0, c8 = 8.0 / (3 * kPi);
+    auto model = [&](double a0, double q1, double q2, double tt, Eigen::Vector3d* grad) {
+      const double k = c8 * q2 * w, elapsed = tt - t0;
+      if (std::abs(q1) < 1e-9) {  // the quadratic-only limit: A = A0 / (1 + k A0 elapsed / 2)
+        const double den = 1 + 0.5 * k * a0 * elapsed;
+        if (grad) *grad = Eigen::Vector3d(1 / (den * den), -0.25 * a0 * elapsed / den, -0.5 * c8 * w * a0 * a0 * elapsed / (den * den));
+        return a0 / den;
+      }
+      const double q = std::exp(-0.5 * q1 * elapsed), den = q1 + k * a0 * (1 - q);
+      const double val = q1 * a0 * q / den;
+      if (grad) {
+        const double dq_dq1 = -0.5 * elapsed * q;
+        const double d_a0 = (q1 * q * den - q1 * a0 * q * k * (1 - q)) / (den * den);
+        const double num_q1 = a0 * q + q1 * a0 * dq_dq1, den_q1 = 1 - k * a0 * dq_dq1;
+        const double d_q1 = (num_q1 * den - q1 * a0 * q * den_q1) / (den * den);
+        const double d_q2 = -q1 * a0 * q * c8 * w * a0 * (1 - q) / (den * den);
+        *grad = Eigen::Vector3d(d_a0, d_q1, d_q2);
+      }
+      return val;
+    };
+    // Start from the straight-line fit through the half cycles.
     double sx = 0, sy = 0, sxx = 0, sxy = 0;
     const auto cnt = static_cast<double>(res.half_cycles.size());
-    for (auto& s : res.half_cycles) {
-      s.p_eq = 2 * s.zeta * res.omega0;
-      const double xv = 8.0 / (3 * kPi) * res.omega0 * s.amplitude;
-      sx += xv;
-      sy += s.p_eq;
-      sxx += xv * xv;
-      sxy += xv * s.p_eq;
+    for (const auto& s : res.half_cycles) {
+      const double xv = c8 * w * s.amplitude;
+      sx += xv; sy += s.p_eq; sxx += xv * xv; sxy += xv * s.p_eq;
     }
-    for (auto& s : res.cycles) s.p_eq = 2 * s.zeta * res.omega0;
     const double den = cnt * sxx - sx * sx;
-    if (den > 1e-14 * cnt * sxx) {
-      res.p2 = (cnt * sxy - sx * sy) / den;
-      res.p1 = (sy - res.p2 * sx) / cnt;
-    } else {  // a single amplitude: linear damping only
-      res.p2 = 0;
-      res.p1 = sy / cnt;
+    double q2 = den > 1e-14 * cnt * sxx ? (cnt * sxy - sx * sy) / den : 0.0;
+    double q1 = (sy - q2 * sx) / cnt, a0 = e.front().amplitude;
+    for (int it = 0; it < 50; ++it) {
+      Eigen::Matrix3d jtj = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d jtr = Eigen::Vector3d::Zero();
+      for (const auto& ex : e) {
+        Eigen::Vector3d g;
+        const double r = ex.amplitude - model(a0, q1, q2, ex.t, &g);
+        jtj += g * g.transpose();
+        jtr += g * r;
+      }
+      const Eigen::Vector3d step = jtj.ldlt().solve(jtr);
+      if (!step.allFinite()) break;
+      a0 += step(0); q1 += step(1); q2 += step(2);
+      if (step.norm() < 1e-14 * (std::abs(a0) + std::abs(q1) + std::abs(q2))) break;
     }
+    res.p1 = q1;
+    res.p2 = q2;
   }
   if (ship) {
     if (!(ship->volume > 0) || !(ship->gm > 0) || !(ship->beam > 0) || !(ship->rho > 0) || !(ship->g > 0))
