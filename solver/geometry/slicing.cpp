@@ -36,13 +36,65 @@ std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
 
 }  // namespace
 
+namespace {
+
+template <class TriangleRange>
+std::vector<Contour> sliceTriangles(const TriMesh& mesh, const TriangleRange& triangles, double x_cut);
+
+}  // namespace
+
 std::vector<Contour> sliceMesh(const TriMesh& mesh, double x_cut) {
+  struct All {
+    std::size_t n;
+    struct It {
+      std::uint32_t i;
+      std::uint32_t operator*() const { return i; }
+      It& operator++() { ++i; return *this; }
+      bool operator!=(const It& o) const { return i != o.i; }
+    };
+    It begin() const { return {0}; }
+    It end() const { return {static_cast<std::uint32_t>(n)}; }
+  };
+  return sliceTriangles(mesh, All{mesh.triangles.size()}, x_cut);
+}
+
+MeshSlicer::MeshSlicer(const TriMesh& mesh) : mesh_(mesh) {
+  const Box3 box = mesh.bounds();
+  const std::size_t n = mesh.triangles.size();
+  const std::size_t nbins = std::max<std::size_t>(1, static_cast<std::size_t>(std::sqrt(static_cast<double>(n))));
+  x0_ = box.lo.x();
+  bin_ = std::max(box.size().x(), 1e-300) / static_cast<double>(nbins);
+  bins_.assign(nbins, {});
+  auto binOf = [&](double x) {
+    const double f = std::floor((x - x0_) / bin_);
+    return static_cast<std::size_t>(std::clamp(f, 0.0, static_cast<double>(nbins - 1)));
+  };
+  for (std::uint32_t t = 0; t < n; ++t) {
+    const auto& tr = mesh.triangles[t];
+    const double lo = std::min({mesh.vertices[tr[0]].x(), mesh.vertices[tr[1]].x(), mesh.vertices[tr[2]].x()});
+    const double hi = std::max({mesh.vertices[tr[0]].x(), mesh.vertices[tr[1]].x(), mesh.vertices[tr[2]].x()});
+    for (std::size_t b = binOf(lo); b <= binOf(hi); ++b) bins_[b].push_back(t);
+  }
+}
+
+std::vector<Contour> MeshSlicer::at(double x_cut) const {
+  if (x_cut < x0_ || x_cut > x0_ + bin_ * static_cast<double>(bins_.size())) return {};
+  const double f = std::floor((x_cut - x0_) / bin_);
+  const auto b = static_cast<std::size_t>(std::clamp(f, 0.0, static_cast<double>(bins_.size() - 1)));
+  return sliceTriangles(mesh_, bins_[b], x_cut);
+}
+
+namespace {
+
+template <class TriangleRange>
+std::vector<Contour> sliceTriangles(const TriMesh& mesh, const TriangleRange& triangles, double x_cut) {
   // A vertex exactly on the plane counts as ahead of it (symbolic perturbation), so every
   // crossing lies strictly inside an edge and the cut is a set of simple chains.
   auto ahead = [&](std::uint32_t v) { return mesh.vertices[v].x() >= x_cut; };
   std::unordered_map<std::uint64_t, Vec2> node_point;
   std::unordered_map<std::uint64_t, std::vector<std::uint64_t>> links;
-  for (const auto& t : mesh.triangles) {
+  for (const std::uint32_t ti : triangles) {
+    const auto& t = mesh.triangles[ti];
     std::uint64_t hit[2];
     int n = 0;
     for (int k = 0; k < 3 && n < 2; ++k) {
@@ -113,6 +165,8 @@ std::vector<Contour> sliceMesh(const TriMesh& mesh, double x_cut) {
             [](const Contour& a, const Contour& b) { return std::abs(a.signedArea()) > std::abs(b.signedArea()); });
   return out;
 }
+
+}  // namespace
 
 double areaBelow(const Contour& loop, double z_surface) {
   // Clip the polygon by the half plane z <= z_surface and take the shoelace area.
@@ -187,9 +241,10 @@ double Station::areaBelowSurface() const {
 
 std::vector<Station> sliceStations(const TriMesh& hull, const FloatingPosition& pos, const StationLayout& layout) {
   const TriMesh earth = toEarth(hull, pos);
+  const MeshSlicer slicer(earth);
   std::vector<Station> out;
   for (std::size_t i = 0; i < layout.x.size(); ++i)
-    out.push_back({layout.x[i], layout.width[i], sliceMesh(earth, layout.x[i])});
+    out.push_back({layout.x[i], layout.width[i], slicer.at(layout.x[i])});
   return out;
 }
 

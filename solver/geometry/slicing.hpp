@@ -22,6 +22,19 @@ struct Contour {
 // that misses the hull returns none.
 std::vector<Contour> sliceMesh(const TriMesh& mesh, double x_cut);
 
+// Many cuts of one mesh: triangles are binned by their x extent once, so that each cut visits only
+// the triangles that can cross its plane (a plane costs O(its crossings), not O(all triangles)).
+class MeshSlicer {
+public:
+  explicit MeshSlicer(const TriMesh& mesh);
+  std::vector<Contour> at(double x_cut) const;
+
+private:
+  const TriMesh& mesh_;
+  double x0_ = 0, bin_ = 1;
+  std::vector<std::vector<std::uint32_t>> bins_;
+};
+
 // Area of the part of a contour below z = z_surface (m^2); an open chain is closed by a straight lid.
 double areaBelow(const Contour& loop, double z_surface);
 

@@ -62,7 +62,8 @@ TrackPlanes::Change TrackPlanes::advance(double t) {
 
 void TrackPlanes::cut(const geometry::TriMesh& hull, const BodyPose& pose) {
   const geometry::TriMesh moved = toTranslating(hull, pose);
-  for (auto& p : planes_) p.loops = geometry::sliceMesh(moved, p.x);
+  const geometry::MeshSlicer slicer(moved);
+  for (auto& p : planes_) p.loops = slicer.at(p.x);
 }
 
 }  // namespace ssfsrvm::ship

@@ -122,3 +122,16 @@ TEST(Stations, OpenDeckGivesAChainFromStarboardToPort) {
   ASSERT_EQ(wet.size(), 1u);
   EXPECT_NEAR(wet[0].length(), 0.3 + 1.0 + 0.3, 1e-12);
 }
+
+TEST(Stations, BinnedSlicerGivesTheSameContoursAsTheFullScan) {
+  const TriMesh w = wigleyHull(4.0, 0.4, 0.25, 0.4, 81, 31);
+  const MeshSlicer slicer(w);
+  for (double x : {-0.5, 0.0, 0.013, 1.0, 2.0, 3.999, 4.0, 4.5}) {
+    const auto a = sliceMesh(w, x), b = slicer.at(x);
+    ASSERT_EQ(a.size(), b.size()) << x;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a[i].points.size(), b[i].points.size()) << x;
+      for (std::size_t k = 0; k < a[i].points.size(); ++k) EXPECT_EQ(a[i].points[k], b[i].points[k]) << x;
+    }
+  }
+}
