@@ -11,6 +11,18 @@ seconds=${1:-600}
 shift || true
 targets=("$@")
 ((${#targets[@]})) || targets=(case_file mesh)
+# The fuzz preset builds with clang: its sanitizer runtimes and OpenMP are Debian packages too.
+need=()
+for p in clang libclang-rt-14-dev libomp-dev; do
+  [[ "$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)" == "install ok installed" ]] || need+=("$p")
+done
+if ((${#need[@]})); then
+  sudo_cmd=()
+  [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${need[@]}"
+fi
+scripts/setup.sh >/dev/null
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0}  # see the note on libassimp above
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz
