@@ -1,8 +1,281 @@
-// Placeholder: registers nothing until the section command lands.
+// `ssfsrvm section forced|decay`: the 2-D section flow (solver/section) on one section — a circle, a
+// rectangle with bilge radius, a Lewis form, or a station of a hull — in forced harmonic motion
+// (added mass and damping per mode, infinite-frequency added mass) or in a free 3-DOF decay.
+#include <cmath>
+#include <fmt/format.h>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
+
 #include "app/cli/commands.hpp"
+#include "app/cli/hull_options.hpp"
+#include "solver/common/error.hpp"
+#include "solver/section/forced_motion.hpp"
 
 namespace ssfsrvm::app {
 
-void addSectionCommand(CLI::App&, Runner&) {}
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+struct ShapeOptions {
+  std::string shape = "circle";
+  double radius = 1.0, beam = 0, bilge_radius = 0, freeboard = 0;
+  std::optional<double> sigma, a1, a3;
+  int station = -1, station_count = 21;
+  HullOptions hull;
+  ConditionOptions cond;  // --draft (section draft for rectangle/lewis, hull draft for hull), --kg, --rho
+};
+
+void addShapeOptions(CLI::App& cmd, ShapeOptions& o) {
+  cmd.add_option("--shape", o.shape, "Section: circle, rectangle, lewis or hull (a station of --hull, or the default hull)")
+      ->check(CLI::IsMember({"circle", "rectangle", "lewis", "hull"}))
+      ->capture_default_str();
+  cmd.add_option("--radius", o.radius, "Circle radius (m), centred on the waterline")->capture_default_str();
+  cmd.add_option("--beam", o.beam, "Beam B (m) of the rectangle or Lewis form");
+  cmd.add_option("--bilge-radius", o.bilge_radius, "Bilge radius of the rectangle (m)")->capture_default_str();
+  cmd.add_option("--freeboard", o.freeboard, "Freeboard above the waterline (m; default: the draft)");
+  cmd.add_option("--sigma", o.sigma, "Lewis form: sectional area coefficient A / (B T)");
+  cmd.add_option("--a1", o.a1, "Lewis form: coefficient a1 (with --a3; the draft follows)");
+  cmd.add_option("--a3", o.a3, "Lewis form: coefficient a3");
+  cmd.add_option("--station", o.station, "Hull station index (0 = aft; default: the middle one)");
+  cmd.add_option("--station-count", o.station_count, "Number of hull stations")->capture_default_str();
+  addHullOptions(cmd, o.hull);
+  addConditionOptions(cmd, o.cond);
+}
+
+geometry::Contour makeShape(const ShapeOptions& o) {
+  using namespace section;
+  auto need = [](const char* name, double v) {
+    if (!(v > 0)) throw InputError(name, fmt::format("must be positive, got {}", v));
+  };
+  if (o.shape == "circle") {
+    need("--radius", o.radius);
+    return circleSection(o.radius, 0.0);
+  }
+  if (o.shape == "rectangle") {
+    need("--beam", o.beam);
+    if (!o.cond.draft) throw InputError("--draft", "the rectangle needs a draft");
+    need("--draft", *o.cond.draft);
+    return rectangleSection(o.beam, *o.cond.draft, o.bilge_radius, o.freeboard > 0 ? o.freeboard : *o.cond.draft);
+  }
+  if (o.shape == "lewis") {
+    need("--beam", o.beam);
+    LewisCoefficients c;
+    if (o.a1 || o.a3) {
+      c = lewisFromBeam(o.beam, o.a1.value_or(0), o.a3.value_or(0));
+      const double t = c.scale * (1 - c.a1 + c.a3);
+      if (o.cond.draft && std::abs(*o.cond.draft - t) > 1e-6 * t)
+        throw InputError("--draft", fmt::format("a1, a3 and the beam give a draft of {:.6g} m, not {}", t, *o.cond.draft));
+    } else {
+      if (!o.cond.draft) throw InputError("--draft", "the Lewis form needs a draft (with --sigma) or --a1/--a3");
+      need("--draft", *o.cond.draft);
+      if (!o.sigma) throw InputError("--sigma", "the Lewis form needs --sigma (or --a1 and --a3)");
+      c = lewisFromBeamDraftArea(o.beam, *o.cond.draft, *o.sigma);
+    }
+    const double t = c.scale * (1 - c.a1 + c.a3);
+    return lewisSection(c, o.freeboard > 0 ? o.freeboard : t);
+  }
+  // A hull station at the floating position.
+  const ResolvedHull r = resolveHull(o.hull, o.cond);
+  cases::HullReportOptions opt;
+  opt.condition = r.condition;
+  if (!opt.condition.kg) opt.condition.kg = 0;
+  if (o.station_count < 1) throw InputError("--station-count", "need at least one station");
+  opt.stations = o.station_count;
+  const cases::HullReport rep = cases::makeHullReport(r.loaded.mesh, r.loaded.report, r.keels, opt);
+  const int i = o.station < 0 ? static_cast<int>(rep.stations.size()) / 2 : o.station;
+  if (i >= static_cast<int>(rep.stations.size()))
+    throw InputError("--station", fmt::format("index {} out of range (0..{})", i, rep.stations.size() - 1));
+  const auto& st = rep.stations[static_cast<std::size_t>(i)];
+  if (st.loops.size() != 1)
+    throw InputError("--station", fmt::format("station {} has {} contours; one closed section is needed", i, st.loops.size()));
+  if (!st.loops[0].closed) throw InputError("--station", fmt::format("station {} is open (the mesh is open there)", i));
+  return st.loops[0];
+}
+
+int modeIndex(const std::string& m) { return m == "sway" ? 0 : m == "heave" ? 1 : 2; }
+
+nlohmann::json matrixJson(const section::Mat3d& a) {
+  nlohmann::json j = nlohmann::json::array();
+  for (int r = 0; r < 3; ++r) j.push_back({a(r, 0), a(r, 1), a(r, 2)});
+  return j;
+}
+
+}  // namespace
+
+void addSectionCommand(CLI::App& app, Runner& run) {
+  auto* sec = app.add_subcommand("section", "2-D section flow: forced motion and free decay of one section");
+  sec->require_subcommand(1);
+
+  // ---- forced
+  auto* fc = sec->add_subcommand(
+      "forced",
+      "Forced harmonic sway, heave or roll of a section in the time domain (linear free surface, beaches): "
+      "infinite-frequency added mass (3x3), and added mass and damping from a Fourier analysis of the force over "
+      "the steady cycles; damping also from the radiated wave energy at wave probes. Per unit length, SI; roll "
+      "about (0, --roll-centre-z), positive port up; moments in N m / m.");
+  static ShapeOptions fs;
+  static std::string mode = "heave";
+  static double amplitude = 0, period = 0, depth = 0, roll_z = 0;
+  static int cycles = 30, ppw = 30, steps = 60, panels = 80;
+  static bool fjson = false;
+  addShapeOptions(*fc, fs);
+  fc->add_option("--mode", mode, "sway, heave or roll")->check(CLI::IsMember({"sway", "heave", "roll"}))->capture_default_str();
+  fc->add_option("--amplitude", amplitude, "Motion amplitude (m; deg for roll)")->required();
+  fc->add_option("--period", period, "Motion period (s)")->required();
+  fc->add_option("--cycles", cycles, "Simulated periods (2 ramp, the last 6 analysed)")->capture_default_str();
+  fc->add_option("--depth", depth, "Water depth (m); 0: deep (half a deep-water wavelength, at least 4 drafts)")
+      ->capture_default_str();
+  fc->add_option("--roll-centre-z", roll_z, "Height of the roll centre above the waterline (m)")->capture_default_str();
+  fc->add_option("--points-per-wavelength", ppw, "Free-surface resolution")->capture_default_str();
+  fc->add_option("--steps-per-period", steps, "Time steps per period (RK4)")->capture_default_str();
+  fc->add_option("--panels", panels, "Panels on the wetted body")->capture_default_str();
+  fc->add_flag("--json", fjson, "Print JSON (a_inf, added_mass, damping, damping_energy, ...)");
+  fc->callback([&run] {
+    run = [] {
+      const geometry::Contour body = makeShape(fs);
+      section::ForcedMotionSpec s;
+      s.mode = modeIndex(mode);
+      s.amplitude = s.mode == 2 ? amplitude * kDeg : amplitude;
+      s.period = period;
+      s.cycles = cycles;
+      s.depth = depth;
+      if (depth < 0) throw InputError("--depth", fmt::format("must be positive (or 0 for deep water), got {}", depth));
+      s.rho = fs.cond.rho;
+      s.ref = section::cplx(0, roll_z);
+      if (ppw < 8) throw InputError("--points-per-wavelength", fmt::format("need at least 8, got {}", ppw));
+      if (steps < 10) throw InputError("--steps-per-period", fmt::format("need at least 10, got {}", steps));
+      if (panels < 8) throw InputError("--panels", fmt::format("need at least 8, got {}", panels));
+      s.points_per_wavelength = ppw;
+      s.steps_per_period = steps;
+      s.body_panels = panels;
+      s.smooth_every = 10;
+      const section::ForcedMotionResult r = section::runForcedMotion(body, s);
+      const int m = s.mode;
+      if (fjson) {
+        nlohmann::json j;
+        j["shape"] = fs.shape;
+        j["mode"] = mode;
+        j["omega_rad_s"] = r.omega;
+        j["period_s"] = period;
+        j["depth_m"] = r.depth;
+        j["wavelength_m"] = r.wavelength;
+        j["a_inf"] = matrixJson(r.a_inf);
+        j["added_mass"] = {r.added_mass(0), r.added_mass(1), r.added_mass(2)};
+        j["damping"] = {r.damping(0), r.damping(1), r.damping(2)};
+        j["damping_energy"] = r.damping_energy;
+        j["wave_amplitude_m"] = {r.wave_amplitude[0], r.wave_amplitude[1]};
+        j["reflection"] = {r.reflection[0], r.reflection[1]};
+        j["nodes"] = r.nodes;
+        j["units"] = "per unit length: rows/columns sway (kg/m), heave (kg/m), roll (kg m^2/m); damping per s";
+        std::cout << j.dump(2) << "\n";
+      } else {
+        fmt::print("{} {} at T = {} s (omega {:.5g} rad/s), depth {:.4g} m, wavelength {:.4g} m, {} nodes\n", fs.shape, mode,
+                   period, r.omega, r.depth, r.wavelength, r.nodes);
+        fmt::print("a_inf (sway, heave, roll):\n");
+        for (int i = 0; i < 3; ++i) fmt::print("  {:12.6g} {:12.6g} {:12.6g}\n", r.a_inf(i, 0), r.a_inf(i, 1), r.a_inf(i, 2));
+        const char* names[3] = {"sway", "heave", "roll"};
+        for (int i = 0; i < 3; ++i)
+          fmt::print("A_{}{} {:12.6g}   B_{}{} {:12.6g}   ({} load)\n", i + 1, m + 1, r.added_mass(i), i + 1, m + 1, r.damping(i), names[i]);
+        fmt::print("B_{}{} from the radiated wave energy {:.6g} ({:+.2f}%); wave amplitude {:.4g} / {:.4g} m; reflection {:.1f}% / {:.1f}%\n",
+                   m + 1, m + 1, r.damping_energy, 100 * (r.damping_energy / r.damping(m) - 1), r.wave_amplitude[0],
+                   r.wave_amplitude[1], 100 * r.reflection[0], 100 * r.reflection[1]);
+      }
+      return 0;
+    };
+  });
+
+  // ---- decay
+  auto* dc = sec->add_subcommand(
+      "decay",
+      "Free 3-DOF (sway, heave, roll) decay of a floating section released from a heel or a heave offset in calm "
+      "water: explicit equation of motion with the instantaneous added mass (seed 000, eq. 3), hydrostatic restoring "
+      "from the pressure on the displaced body. Prints the damped natural periods.");
+  static ShapeOptions ds;
+  static std::optional<double> mass_per_length;
+  static double gyradius = 0, heel0 = 0, heave0 = 0, sway0 = 0, duration = 10, period_scale = 0, ddepth = 0, sway_spring = 0;
+  static std::string out;
+  static bool djson = false;
+  addShapeOptions(*dc, ds);
+  dc->add_option("--mass-per-length", mass_per_length, "Mass per unit length (kg/m); default: the displacement at rest");
+  dc->add_option("--gyradius", gyradius, "Roll radius of gyration about G (m)")->required();
+  dc->add_option("--release-heel", heel0, "Initial heel (deg, positive port up)")->capture_default_str();
+  dc->add_option("--release-heave", heave0, "Initial heave offset (m)")->capture_default_str();
+  dc->add_option("--release-sway", sway0, "Initial sway offset (m)")->capture_default_str();
+  dc->add_option("--sway-spring", sway_spring, "Rig spring in sway (N/m per m)")->capture_default_str();
+  dc->add_option("--duration", duration, "Simulated time (s)")->capture_default_str();
+  dc->add_option("--period-scale", period_scale, "Expected period (s) for mesh and step (default: the dry roll period)");
+  dc->add_option("--depth", ddepth, "Water depth (m); 0: deep")->capture_default_str();
+  dc->add_option("--out", out, "CSV of the record (t, sway, heave, roll_deg, F_sway, F_heave, M_roll)");
+  dc->add_flag("--json", djson, "Print JSON (periods_s, a_inf, ...)");
+  dc->callback([&run] {
+    run = [] {
+      const geometry::Contour body = makeShape(ds);
+      if (!ds.cond.kg) throw InputError("--kg", "give the height of G above the keel (m)");
+      double keel = 0;
+      for (const auto& p : body.points) keel = std::min(keel, p.y());
+      const section::cplx G(0, keel + *ds.cond.kg);
+      const section::Vec3d buoy = section::hydrostaticLoads(body, G, ds.cond.rho, 9.81);
+      section::DecaySpec s;
+      s.body.mass = mass_per_length ? *mass_per_length : buoy(1) / 9.81;
+      if (!(s.body.mass > 0)) throw InputError("--mass-per-length", "must be positive");
+      if (!(gyradius > 0)) throw InputError("--gyradius", fmt::format("must be positive, got {}", gyradius));
+      s.body.inertia = s.body.mass * gyradius * gyradius;
+      s.body.rig_stiffness(0, 0) = sway_spring;
+      s.centre_of_gravity = G;
+      s.initial.x << sway0, heave0, heel0 * kDeg;
+      s.depth = ddepth;
+      if (ddepth < 0) throw InputError("--depth", fmt::format("must be positive (or 0 for deep water), got {}", ddepth));
+      s.duration = duration;
+      s.rho = ds.cond.rho;
+      if (period_scale > 0) {
+        s.period_scale = period_scale;
+      } else {
+        // Dry roll period from the restoring of the pressure integral.
+        const double dh = 1e-4;
+        const double c44 = -section::hydrostaticLoads(section::moved(body, section::Vec2(G.real(), G.imag()), dh, 0, 0), G,
+                                                      ds.cond.rho, 9.81)(2) / dh;
+        if (!(c44 > 0)) throw InputError("--kg", "the section is unstable in roll (GM <= 0) at this KG");
+        s.period_scale = 2 * M_PI * std::sqrt(s.body.inertia / c44);
+      }
+      const section::DecayResult r = section::runDecay(body, s);
+      if (!out.empty()) {
+        std::ofstream f(out);
+        if (!f) throw InputError(out, "cannot write the file");
+        f << "t_s,sway_m,heave_m,roll_deg,f_sway_N_m,f_heave_N_m,m_roll_N\n";
+        for (std::size_t i = 0; i < r.record.t.size(); ++i) {
+          const auto& x = r.record.x[i];
+          const auto F = r.record.hydrodynamic[i] + r.record.hydrostatic[i];
+          f << fmt::format("{:.6g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g}\n", r.record.t[i], x(0), x(1), x(2) / kDeg, F(0), F(1), F(2));
+        }
+      }
+      if (djson) {
+        nlohmann::json j;
+        j["shape"] = ds.shape;
+        j["periods_s"] = {{"sway", r.period[0]}, {"heave", r.period[1]}, {"roll", r.period[2]}};
+        j["range"] = {{"sway_m", r.range[0]}, {"heave_m", r.range[1]}, {"roll_deg", r.range[2] / kDeg}};
+        j["a_inf"] = matrixJson(r.a_inf);
+        j["mass_kg_m"] = s.body.mass;
+        j["inertia_kg_m2_m"] = s.body.inertia;
+        j["depth_m"] = r.depth;
+        j["nodes"] = r.nodes;
+        std::cout << j.dump(2) << "\n";
+      } else {
+        fmt::print("{} decay: mass {:.6g} kg/m, roll inertia {:.6g} kg m^2/m, depth {:.4g} m, {} nodes\n", ds.shape, s.body.mass,
+                   s.body.inertia, r.depth, r.nodes);
+        const char* names[3] = {"sway", "heave", "roll"};
+        for (int k = 0; k < 3; ++k)
+          if (r.period[k] > 0)
+            fmt::print("{:5} period {:.5f} s   (peak to peak {:.4g} {})\n", names[k], r.period[k], k == 2 ? r.range[k] / kDeg : r.range[k],
+                       k == 2 ? "deg" : "m");
+          else
+            fmt::print("{:5} period: no oscillation in the record\n", names[k]);
+      }
+      return 0;
+    };
+  });
+}
 
 }  // namespace ssfsrvm::app

@@ -6,3 +6,7 @@ target_sources(ssfsrvm_solver PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/velocity.cpp
 )
 target_link_libraries(ssfsrvm_solver PUBLIC OpenMP::OpenMP_CXX)
+# OpenMP is for our own kernels. Eigen would otherwise thread its dense products with it, which on
+# the small boundary systems of a station (100..800 unknowns) costs ~10x on a shared 2-core machine
+# (144 vs 12 ms per nonlinear free-surface step, measured); stations are parallel at a higher level.
+target_compile_definitions(ssfsrvm_solver PUBLIC EIGEN_DONT_PARALLELIZE)

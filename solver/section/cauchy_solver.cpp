@@ -1,0 +1,155 @@
+#include "solver/section/cauchy_solver.hpp"
+
+#include <fmt/format.h>
+#include <stdexcept>
+
+namespace ssfsrvm::section {
+
+namespace {
+
+// Adds oint over the polygon of f(z) / (z - z0) dz for linear f as coefficients of the nodal f.
+void cauchyRow(const std::vector<cplx>& z, std::size_t i, std::vector<cplx>& row) {
+  const std::size_t n = z.size();
+  std::fill(row.begin(), row.end(), cplx(0));
+  const cplx z0 = z[i];
+  for (std::size_t a = 0; a < n; ++a) {
+    const std::size_t b = (a + 1) % n;
+    const cplx dz = z[b] - z[a];
+    if (a == i) {
+      row[b] += 1.0;
+    } else if (b == i) {
+      row[a] -= 1.0;
+    } else {
+      const cplx L = std::log((z[b] - z0) / (z[a] - z0));
+      row[a] += L * (z[b] - z0) / dz - 1.0;
+      row[b] += (z0 - z[a]) / dz * L + 1.0;
+    }
+  }
+  // Rigid mode f = 1: the full row sums to zero once i alpha is moved to the left.
+  cplx s = 0;
+  for (std::size_t j = 0; j < n; ++j)
+    if (j != i) s += row[j];
+  row[i] = -s;
+}
+
+}  // namespace
+
+CauchySolver::CauchySolver(const Domain& domain) : d_(domain) {
+  const std::size_t n = d_.size();
+  col_phi_.assign(n, -1);
+  col_psi_.assign(n, -1);
+  int m = 0;
+  std::vector<int> eq_node, eq_part;  // part 0: real part, 1: imaginary part
+  bool walls = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    switch (d_.kind[i]) {
+      case NodeKind::FreeSurface:
+        col_psi_[i] = m++;
+        eq_node.push_back(static_cast<int>(i)), eq_part.push_back(0);
+        break;
+      case NodeKind::Body:
+        col_phi_[i] = m++;
+        eq_node.push_back(static_cast<int>(i)), eq_part.push_back(1);
+        break;
+      case NodeKind::Wall:
+        col_phi_[i] = m++;
+        eq_node.push_back(static_cast<int>(i)), eq_part.push_back(1);
+        walls = true;
+        break;
+      case NodeKind::Intersection:
+      case NodeKind::WallCorner:
+        break;
+    }
+  }
+  // psi = C on the walls; without a body C is the free global constant of psi: set to zero.
+  if (walls && d_.has_body) {
+    col_c_ = m++;
+    // The extra equation: Cauchy's theorem oint f dz = 0, imaginary part oint (phi dz + psi dy) = 0, where
+    // C enters with the bottom's length. A collocation equation at one more node would do in exact
+    // arithmetic, but its local discretisation error goes straight into the flux split (sway then
+    // loses ~15% of its radiated energy in the checks); the global condition does not.
+    eq_node.push_back(-1), eq_part.push_back(1);
+  }
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, m);
+  b_phi_ = Eigen::MatrixXd::Zero(m, static_cast<Eigen::Index>(n));
+  b_psi_ = Eigen::MatrixXd::Zero(m, static_cast<Eigen::Index>(n));
+  std::vector<cplx> row(n);
+  for (int e = 0; e < m; ++e) {
+    if (eq_node[e] >= 0) {
+      cauchyRow(d_.z, static_cast<std::size_t>(eq_node[e]), row);
+    } else {
+      std::fill(row.begin(), row.end(), cplx(0));
+      for (std::size_t a = 0; a < n; ++a) {
+        const std::size_t b = (a + 1) % n;
+        row[a] += 0.5 * (d_.z[b] - d_.z[a]);
+        row[b] += 0.5 * (d_.z[b] - d_.z[a]);
+      }
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+      // M f = (Mr + i Mi)(phi + i psi): real part Mr phi - Mi psi, imaginary part Mi phi + Mr psi.
+      const double cphi = eq_part[e] == 0 ? row[j].real() : row[j].imag();
+      const double cpsi = eq_part[e] == 0 ? -row[j].imag() : row[j].real();
+      if (col_phi_[j] >= 0) A(e, col_phi_[j]) += cphi;
+      else b_phi_(e, static_cast<Eigen::Index>(j)) = cphi;
+      const bool on_c = d_.kind[j] == NodeKind::Wall || d_.kind[j] == NodeKind::WallCorner;
+      if (col_psi_[j] >= 0) {
+        A(e, col_psi_[j]) += cpsi;
+      } else {
+        b_psi_(e, static_cast<Eigen::Index>(j)) = cpsi;  // walls: the known part added to C
+        if (on_c && col_c_ >= 0) A(e, col_c_) += cpsi;
+      }
+    }
+  }
+  lu_.compute(A);
+}
+
+std::vector<cplx> CauchySolver::solve(const std::vector<double>& phi_known, const std::vector<double>& psi_known) const {
+  const std::size_t n = d_.size();
+  Eigen::VectorXd kp(static_cast<Eigen::Index>(n)), ks(static_cast<Eigen::Index>(n));
+  for (std::size_t j = 0; j < n; ++j) {
+    kp(static_cast<Eigen::Index>(j)) = col_phi_[j] < 0 ? phi_known[j] : 0.0;
+    ks(static_cast<Eigen::Index>(j)) = col_psi_[j] < 0 ? psi_known[j] : 0.0;
+  }
+  const Eigen::VectorXd rhs = -(b_phi_ * kp + b_psi_ * ks);
+  const Eigen::VectorXd x = lu_.solve(rhs);
+  const double c = col_c_ >= 0 ? x(col_c_) : 0.0;
+  std::vector<cplx> f(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const bool on_c = d_.kind[j] == NodeKind::Wall || d_.kind[j] == NodeKind::WallCorner;
+    const double phi = col_phi_[j] >= 0 ? x(col_phi_[j]) : phi_known[j];
+    const double psi = col_psi_[j] >= 0 ? x(col_psi_[j]) : (on_c ? c + psi_known[j] : psi_known[j]);
+    f[j] = cplx(phi, psi);
+  }
+  return f;
+}
+
+cplx CauchySolver::potentialAt(const std::vector<cplx>& f, cplx z0) const {
+  // f(z0) = (1 / 2 pi i) oint f / (z - z0) dz, with the element integrals of cauchyRow.
+  const auto& z = d_.z;
+  const std::size_t n = z.size();
+  cplx s = 0;
+  for (std::size_t a = 0; a < n; ++a) {
+    const std::size_t b = (a + 1) % n;
+    const cplx dz = z[b] - z[a];
+    const cplx L = std::log((z[b] - z0) / (z[a] - z0));
+    s += f[a] * (L * (z[b] - z0) / dz - 1.0) + f[b] * ((z0 - z[a]) / dz * L + 1.0);
+  }
+  return s / cplx(0, 2 * M_PI);
+}
+
+cplx CauchySolver::velocityAt(const std::vector<cplx>& f, cplx z0) const {
+  // w(z0) = (1 / 2 pi i) oint f / (z - z0)^2 dz; on an element f = fa + k (z - za):
+  // integral = (fa + k (z0 - za)) (1 / (za - z0) - 1 / (zb - z0)) + k log((zb - z0) / (za - z0)).
+  const auto& z = d_.z;
+  const std::size_t n = z.size();
+  cplx s = 0;
+  for (std::size_t a = 0; a < n; ++a) {
+    const std::size_t b = (a + 1) % n;
+    const cplx k = (f[b] - f[a]) / (z[b] - z[a]);
+    const cplx L = std::log((z[b] - z0) / (z[a] - z0));
+    s += (f[a] + k * (z0 - z[a])) * (1.0 / (z[a] - z0) - 1.0 / (z[b] - z0)) + k * L;
+  }
+  return s / cplx(0, 2 * M_PI);
+}
+
+}  // namespace ssfsrvm::section

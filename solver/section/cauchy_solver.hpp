@@ -1,0 +1,46 @@
+#pragma once
+// The complex boundary integral: Cauchy's formula for the complex potential f = phi + i psi on the
+// closed boundary of the fluid (domain.hpp),
+//   i alpha(z0) f(z0) = PV oint f(z) / (z - z0) dz,
+// alpha the interior angle at z0. f is interpolated linearly between nodes (linear elements) and
+// the element integrals are done in closed form, so any f = a + b z is reproduced exactly. The
+// diagonal term i alpha - (singular parts) follows from that rigid-mode identity (f = 1), which
+// spares computing angles at corners. Collocation at the nodes; at a node where phi is unknown the
+// imaginary part of the equation is kept, where psi is unknown the real part (Vinje & Brevig 1981).
+// The walls and bottom carry psi = C, one more unknown (the flux split between the two free
+// surfaces); its equation is Cauchy's theorem oint f dz = 0 (imaginary part), a global condition.
+//
+// The matrix depends on the geometry only: it is factorised once (Eigen LU) and reused for every
+// right-hand side — the flow, the acceleration potential and the three mode problems of one step.
+#include <Eigen/Dense>
+#include <vector>
+
+#include "solver/section/domain.hpp"
+
+namespace ssfsrvm::section {
+
+class CauchySolver {
+public:
+  explicit CauchySolver(const Domain& domain);
+
+  // Boundary data: phi where it is known (free surface, intersections, wall corners) and psi where it
+  // is known (body, intersections); on walls and wall corners psi = C + psi_known (the known part
+  // is the external field's, zero without one). Other entries are ignored. Returns f at every node.
+  std::vector<cplx> solve(const std::vector<double>& phi_known, const std::vector<double>& psi_known) const;
+
+  // f and w = df/dz = u - i v at points inside the fluid, from the boundary values of a solution.
+  cplx potentialAt(const std::vector<cplx>& f, cplx z0) const;
+  cplx velocityAt(const std::vector<cplx>& f, cplx z0) const;
+
+  const Domain& domain() const { return d_; }
+  int unknowns() const { return static_cast<int>(lu_.rows()); }
+
+private:
+  Domain d_;
+  std::vector<int> col_phi_, col_psi_;  // unknown index of phi / psi at each node, -1 if known
+  int col_c_ = -1;                      // the wall constant, -1 without walls
+  Eigen::MatrixXd b_phi_, b_psi_;       // coefficients of the known values in each equation
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+};
+
+}  // namespace ssfsrvm::section

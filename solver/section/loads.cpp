@@ -1,0 +1,70 @@
+#include "solver/section/loads.hpp"
+
+namespace ssfsrvm::section {
+
+double rigidStreamFunction(cplx p, cplx c, const Vec3d& v) {
+  const cplx r = p - c;
+  return v(0) * r.imag() - v(1) * r.real() - 0.5 * v(2) * std::norm(r);
+}
+
+namespace {
+
+// -oint p N ds on the polyline (chain order starboard -> port: normal into the fluid is -i t).
+Vec3d chainIntegral(const std::vector<cplx>& z, const std::vector<double>& v, cplx c) {
+  Vec3d s = Vec3d::Zero();
+  for (std::size_t k = 0; k + 1 < z.size(); ++k) {
+    const cplx dz = z[k + 1] - z[k];
+    const double len = std::abs(dz);
+    if (len == 0) continue;
+    const cplx N = cplx(0, -1) * dz / len;
+    auto n3 = [&](cplx p) { const cplx r = p - c; return r.real() * N.imag() - r.imag() * N.real(); };
+    const double va = v[k], vb = v[k + 1];
+    s(0) += 0.5 * len * (va + vb) * N.real();
+    s(1) += 0.5 * len * (va + vb) * N.imag();
+    // Simpson is exact for the product of two linear functions.
+    s(2) += len / 6 * (va * n3(z[k]) + 2 * (va + vb) * n3(0.5 * (z[k] + z[k + 1])) + vb * n3(z[k + 1]));
+  }
+  return s;
+}
+
+}  // namespace
+
+Vec3d bodyIntegral(const Domain& d, const std::vector<double>& value, cplx c) {
+  std::vector<cplx> z;
+  std::vector<double> v;
+  for (int i : d.body) z.push_back(d.z[i]), v.push_back(value[i]);
+  return chainIntegral(z, v, c);
+}
+
+Vec3d chainPressureLoads(const std::vector<cplx>& chain, const std::vector<double>& p, cplx c) {
+  return -chainIntegral(chain, p, c);
+}
+
+Vec3d hydrostaticLoads(const Contour& loop, cplx c, double rho, double g) {
+  Vec3d f = Vec3d::Zero();
+  for (const auto& ch : geometry::wettedChains(loop, 0.0)) {
+    std::vector<cplx> z;
+    std::vector<double> p;
+    for (const auto& q : ch.points) z.emplace_back(q.x(), q.y()), p.push_back(-rho * g * q.y());
+    f += chainPressureLoads(z, p, c);
+  }
+  return f;
+}
+
+Mat3d addedMassMatrix(const CauchySolver& solver, cplx c, double rho) {
+  const Domain& d = solver.domain();
+  const std::size_t n = d.size();
+  std::vector<double> phi(n, 0.0), psi(n, 0.0), val(n, 0.0);
+  Mat3d A;
+  for (int k = 0; k < 3; ++k) {
+    Vec3d unit = Vec3d::Zero();
+    unit(k) = 1;
+    for (int i : d.body) psi[i] = rigidStreamFunction(d.z[i], c, unit);
+    const auto f = solver.solve(phi, psi);
+    for (std::size_t i = 0; i < n; ++i) val[i] = f[i].real();
+    A.col(k) = -rho * bodyIntegral(d, val, c);
+  }
+  return A;
+}
+
+}  // namespace ssfsrvm::section

@@ -1,0 +1,39 @@
+#pragma once
+// Loads on the body of a section and the mode decomposition of seed 000, eq. (3):
+//   F_j = A_4j - sum_k A_jk acc_k      (j, k = 1 sway, 2 heave, 3 roll; per unit length)
+// The acceleration potential phi_t (Tanizawa 1995; Koo & Kim 2004) is linear in the body
+// accelerations: phi_t = phi_t0 + sum_k psi_k acc_k, where psi_k has normal derivative N_k on the
+// body and psi_k = 0 on the free surface. Then A_jk = -rho oint_body psi_k N_j ds (N the body's
+// normal into the fluid, N_3 = (r - c) x N the roll normal about the reference point c), the
+// instantaneous (infinite-frequency) added mass, and A_4j holds all the rest: -rho phi_t0, the
+// hydrostatic pressure -rho g z and, in the nonlinear mode, -rho |u|^2 / 2.
+// Sign of roll as conventions.hpp: from +y toward +z (port up), counter-clockwise in (y, z).
+#include <Eigen/Dense>
+
+#include "solver/section/cauchy_solver.hpp"
+
+namespace ssfsrvm::section {
+
+using Vec3d = Eigen::Vector3d;
+using Mat3d = Eigen::Matrix3d;
+
+// Stream function at p of the rigid-body velocity field: velocity v = (v_y, v_z) of the reference
+// point c and roll rate omega (psi = v_y (z - z_c) - v_z (y - y_c) - omega |p - c|^2 / 2).
+double rigidStreamFunction(cplx p, cplx c, const Vec3d& velocity);
+
+// oint_body value * N_k ds for a piecewise linear nodal `value` (indexed by domain node), k = 1..3,
+// exact on the polygon.
+Vec3d bodyIntegral(const Domain& d, const std::vector<double>& value, cplx c);
+
+// Pressure loads -oint p N_k ds on a chain of points from the starboard to the port waterline
+// (fluid below and outside), p linear between points.
+Vec3d chainPressureLoads(const std::vector<cplx>& chain, const std::vector<double>& p, cplx c);
+
+// Hydrostatic loads (per unit length, about c) of the still-water pressure -rho g z on the wetted part
+// of a closed section in its present position: the buoyancy force and its moment.
+Vec3d hydrostaticLoads(const Contour& loop, cplx c, double rho, double g);
+
+// The mode problems on a factorised domain: A_jk (3 x 3) about c.
+Mat3d addedMassMatrix(const CauchySolver& solver, cplx c, double rho);
+
+}  // namespace ssfsrvm::section

@@ -1,0 +1,265 @@
+#include "solver/section/section_flow.hpp"
+
+#include <fmt/format.h>
+#include <stdexcept>
+
+#include "solver/common/error.hpp"
+
+namespace ssfsrvm::section {
+
+SectionFlow::SectionFlow(const Contour* body, const FlowSpec& spec, std::shared_ptr<const ExternalField> field)
+    : spec_(spec), field_(std::move(field)) {
+  if (spec.model != SurfaceModel::Linear)
+    throw InputError("--surface", "the fully nonlinear surface model is not implemented yet; use linear");
+  if (body) body_ = *body;
+  solver_ = std::make_unique<CauchySolver>(buildDomain(body, spec.domain));
+  const Domain& d = domain();
+  if (body) a_ = addedMassMatrix(*solver_, spec.ref, spec.rho);
+  slot_.assign(d.size(), -1);
+  for (const auto& c : d.fs) {
+    std::vector<std::size_t> chain;
+    for (int n : c) {
+      if (slot_[n] < 0) {
+        slot_[n] = static_cast<int>(surf_.size());
+        surf_.push_back(n);
+      }
+      chain.push_back(static_cast<std::size_t>(slot_[n]));
+    }
+    chains_.push_back(chain);
+  }
+  for (int n : surf_) nu_.push_back(spec.beach.at(d.z[n].real(), d.half_length));
+}
+
+std::size_t SectionFlow::surfaceIndexNear(double y) const {
+  std::size_t best = 0;
+  double e = 1e300;
+  for (std::size_t i = 0; i < surf_.size(); ++i)
+    if (std::abs(surfaceY(i) - y) < e) e = std::abs(surfaceY(i) - y), best = i;
+  return best;
+}
+
+namespace {
+
+// d v / d y along a chain of points y (non-uniform), second order (3-point Lagrange).
+void derivative(const std::vector<double>& y, const std::vector<double>& v, std::vector<double>& dv) {
+  const std::size_t n = y.size();
+  dv.resize(n);
+  auto d3 = [&](std::size_t i0, double x) {  // derivative at x of the parabola through i0, i0+1, i0+2
+    const double x0 = y[i0], x1 = y[i0 + 1], x2 = y[i0 + 2];
+    return v[i0] * ((x - x1) + (x - x2)) / ((x0 - x1) * (x0 - x2)) +
+           v[i0 + 1] * ((x - x0) + (x - x2)) / ((x1 - x0) * (x1 - x2)) +
+           v[i0 + 2] * ((x - x0) + (x - x1)) / ((x2 - x0) * (x2 - x1));
+  };
+  for (std::size_t i = 0; i < n; ++i) dv[i] = d3(std::clamp<std::size_t>(i, 1, n - 2) - 1, y[i]);
+}
+
+}  // namespace
+
+SectionFlow::Evaluation SectionFlow::evaluate(double t, const Eigen::VectorXd& eta, const Eigen::VectorXd& phi,
+                                              const Vec3d& vel) const {
+  const Domain& d = domain();
+  const std::size_t n = d.size(), m = surf_.size();
+  std::vector<double> pk(n, 0.0), sk(n, 0.0);
+  for (std::size_t i = 0; i < m; ++i) pk[surf_[i]] = phi(static_cast<Eigen::Index>(i));
+  for (int b : d.body) sk[b] = rigidStreamFunction(d.z[b], spec_.ref, vel);
+  if (field_ && field_->active()) {
+    // Subtract the external field from the boundary data (external_field.hpp).
+    std::vector<cplx> f;
+    field_->potential(d.z, f);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (slot_[i] >= 0) pk[i] -= f[i].real();
+      sk[i] -= f[i].imag();
+    }
+  }
+  const auto f = solver_->solve(pk, sk);
+  Evaluation ev;
+  ev.deta.resize(static_cast<Eigen::Index>(m));
+  ev.dphi.resize(static_cast<Eigen::Index>(m));
+  std::vector<double> y, psi, dpsi;
+  for (const auto& c : chains_) {
+    y.clear(), psi.clear();
+    for (std::size_t i : c) y.push_back(surfaceY(i)), psi.push_back(f[surf_[i]].imag());
+    derivative(y, psi, dpsi);
+    // The fluid's traversal runs toward -y on the surface and d psi / ds = u . n (n up): v = -d psi / dy.
+    for (std::size_t k = 0; k < c.size(); ++k) ev.deta(static_cast<Eigen::Index>(c[k])) = -dpsi[k];
+  }
+  if (field_ && field_->active()) {
+    std::vector<cplx> zs, w;
+    for (int s : surf_) zs.push_back(d.z[s]);
+    field_->velocity(zs, w);
+    for (std::size_t i = 0; i < m; ++i) ev.deta(static_cast<Eigen::Index>(i)) += -w[i].imag();
+  }
+  for (std::size_t i = 0; i < m; ++i) {
+    const auto ii = static_cast<Eigen::Index>(i);
+    if (spec_.beach.damp_elevation) ev.deta(ii) -= nu_[i] * eta(ii);
+    const double pa = spec_.patch ? spec_.patch->at(surfaceY(i), t) : 0.0;
+    ev.dphi(ii) = -spec_.g * eta(ii) - nu_[i] * phi(ii) - pa / spec_.rho;
+  }
+  if (body_) {
+    // phi_t0: phi_t on the surface from the dynamic condition, no body acceleration (psi_t = 0).
+    std::fill(pk.begin(), pk.end(), 0.0);
+    std::fill(sk.begin(), sk.end(), 0.0);
+    for (std::size_t i = 0; i < m; ++i) pk[surf_[i]] = ev.dphi(static_cast<Eigen::Index>(i));
+    std::vector<cplx> fx;
+    if (field_ && field_->active()) {
+      // The field's own rate: phi_t = phi_t,p + d phi_ext / dt, with the boundary data of phi_t,p
+      // reduced by it as for the flow (external_field.hpp).
+      field_->potentialRate(d.z, fx);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (slot_[i] >= 0) pk[i] -= fx[i].real();
+        sk[i] -= fx[i].imag();
+      }
+    }
+    const auto ft = solver_->solve(pk, sk);
+    std::vector<double> val(n);
+    for (std::size_t i = 0; i < n; ++i) val[i] = ft[i].real() + (fx.empty() ? 0.0 : fx[i].real());
+    ev.rest = spec_.rho * bodyIntegral(d, val, spec_.ref);
+  }
+  return ev;
+}
+
+Vec3d SectionFlow::hydrostatic(const Eigen::Vector3d& x) const {
+  if (!body_) return Vec3d::Zero();
+  const Vec2 c(spec_.ref.real(), spec_.ref.imag());
+  const Contour moved_body = moved(*body_, c, x(2), x(0), x(1));
+  return hydrostaticLoads(moved_body, spec_.ref + cplx(x(0), x(1)), spec_.rho, spec_.g);
+}
+
+void SectionFlow::smooth(Eigen::VectorXd& eta, Eigen::VectorXd& phi) const {
+  for (const auto& c : chains_) {
+    std::vector<double> e, p;
+    for (std::size_t i : c) e.push_back(eta(static_cast<Eigen::Index>(i))), p.push_back(phi(static_cast<Eigen::Index>(i)));
+    smooth5(e);
+    smooth5(p);
+    for (std::size_t k = 0; k < c.size(); ++k)
+      eta(static_cast<Eigen::Index>(c[k])) = e[k], phi(static_cast<Eigen::Index>(c[k])) = p[k];
+  }
+}
+
+namespace {
+
+using Eigen::VectorXd;
+
+struct Runner {
+  const SectionFlow& flow;
+  std::size_t m;
+  Record rec;
+  std::vector<std::size_t> probe_idx;
+
+  Runner(const SectionFlow& f, const std::vector<double>& probes) : flow(f), m(f.surfaceSize()) {
+    for (double y : probes) {
+      probe_idx.push_back(f.surfaceIndexNear(y));
+      rec.probe_y.push_back(f.surfaceY(probe_idx.back()));
+    }
+    rec.probe.resize(probes.size());
+  }
+  void record(double t, const VectorXd& s, const Kinematics& k, const Vec3d& hydro) {
+    rec.t.push_back(t);
+    rec.x.push_back(k.x);
+    rec.v.push_back(k.v);
+    rec.hydrodynamic.push_back(hydro);
+    rec.hydrostatic.push_back(flow.hydrostatic(k.x));
+    for (std::size_t p = 0; p < probe_idx.size(); ++p) rec.probe[p].push_back(s(static_cast<Eigen::Index>(probe_idx[p])));
+  }
+};
+
+template <class Deriv>
+void rk4(VectorXd& s, double t, double dt, Deriv&& f) {
+  const VectorXd k1 = f(t, s);
+  const VectorXd k2 = f(t + 0.5 * dt, s + 0.5 * dt * k1);
+  const VectorXd k3 = f(t + 0.5 * dt, s + 0.5 * dt * k2);
+  const VectorXd k4 = f(t + dt, s + dt * k3);
+  s += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+}
+
+}  // namespace
+
+Record runPrescribed(const SectionFlow& flow, const MotionHistory& motion, double t_end, double dt,
+                     const std::vector<double>& probes) {
+  Runner r(flow, probes);
+  const auto m = static_cast<Eigen::Index>(r.m);
+  VectorXd s = VectorXd::Zero(2 * m);
+  auto deriv = [&](double t, const VectorXd& y) {
+    const auto ev = flow.evaluate(t, y.head(m), y.tail(m), motion(t).v);
+    VectorXd out(2 * m);
+    out << ev.deta, ev.dphi;
+    return out;
+  };
+  const int steps = static_cast<int>(std::lround(t_end / dt));
+  for (int k = 0; k <= steps; ++k) {
+    const double t = k * dt;
+    const Kinematics kin = motion(t);
+    const auto ev = flow.evaluate(t, s.head(m), s.tail(m), kin.v);
+    r.record(t, s, kin, ev.rest - flow.addedMass() * kin.a);
+    if (k == steps) break;
+    rk4(s, t, dt, deriv);
+    if (flow.spec().smooth_every > 0 && (k + 1) % flow.spec().smooth_every == 0) {
+      VectorXd e = s.head(m), p = s.tail(m);
+      flow.smooth(e, p);
+      s << e, p;
+    }
+  }
+  return r.rec;
+}
+
+Record runFree(const SectionFlow& flow, const FreeBody& body, const Kinematics& initial, double t_end, double dt,
+               const std::vector<double>& probes) {
+  if (!flow.hasBody()) throw std::logic_error("runFree needs a body");
+  Runner r(flow, probes);
+  const auto m = static_cast<Eigen::Index>(r.m);
+  Mat3d M = Mat3d::Zero();
+  M.diagonal() << body.mass, body.mass, body.inertia;
+  const Mat3d total = M + flow.addedMass();
+  const Vec3d weight(0, -body.mass * flow.spec().g, 0);
+  // Accelerations of the free DOFs from (M + A) acc = A_4 + weight + rig, held DOFs at zero acceleration.
+  auto accelerations = [&](const Vec3d& rest, const Vec3d& x, const Vec3d& v) {
+    const Vec3d rhs = rest + flow.hydrostatic(x) + weight - body.rig_stiffness * (x - initial.x) - body.rig_damping * v;
+    std::vector<int> fr;
+    for (int k = 0; k < 3; ++k)
+      if (body.free[k]) fr.push_back(k);
+    Vec3d acc = Vec3d::Zero();
+    if (fr.empty()) return acc;
+    Eigen::MatrixXd S(fr.size(), fr.size());
+    Eigen::VectorXd b(fr.size());
+    for (std::size_t i = 0; i < fr.size(); ++i) {
+      b(static_cast<Eigen::Index>(i)) = rhs(fr[i]);
+      for (std::size_t j = 0; j < fr.size(); ++j) S(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = total(fr[i], fr[j]);
+    }
+    const Eigen::VectorXd a = S.partialPivLu().solve(b);
+    for (std::size_t i = 0; i < fr.size(); ++i) acc(fr[i]) = a(static_cast<Eigen::Index>(i));
+    return acc;
+  };
+  VectorXd s = VectorXd::Zero(2 * m + 6);
+  s.segment<3>(2 * m) = initial.x;
+  s.segment<3>(2 * m + 3) = initial.v;
+  for (int k = 0; k < 3; ++k)
+    if (!body.free[k]) s(2 * m + 3 + k) = 0;
+  auto deriv = [&](double t, const VectorXd& y) {
+    const Vec3d x = y.segment<3>(2 * m), v = y.segment<3>(2 * m + 3);
+    const auto ev = flow.evaluate(t, y.head(m), y.segment(m, m), v);
+    VectorXd out(2 * m + 6);
+    out << ev.deta, ev.dphi, v, accelerations(ev.rest, x, v);
+    return out;
+  };
+  const int steps = static_cast<int>(std::lround(t_end / dt));
+  for (int k = 0; k <= steps; ++k) {
+    const double t = k * dt;
+    Kinematics kin;
+    kin.x = s.segment<3>(2 * m);
+    kin.v = s.segment<3>(2 * m + 3);
+    const auto ev = flow.evaluate(t, s.head(m), s.segment(m, m), kin.v);
+    kin.a = accelerations(ev.rest, kin.x, kin.v);
+    r.record(t, s, kin, ev.rest - flow.addedMass() * kin.a);
+    if (k == steps) break;
+    rk4(s, t, dt, deriv);
+    if (flow.spec().smooth_every > 0 && (k + 1) % flow.spec().smooth_every == 0) {
+      VectorXd e = s.head(m), p = s.segment(m, m);
+      flow.smooth(e, p);
+      s.head(m) = e;
+      s.segment(m, m) = p;
+    }
+  }
+  return r.rec;
+}
+
+}  // namespace ssfsrvm::section

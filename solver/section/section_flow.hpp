@@ -1,0 +1,93 @@
+#pragma once
+// Time-domain flow of one station plane: free surface, beaches, pressure patch, a body in prescribed
+// or free motion, loads by the decomposition of seed 000 eq. (3).
+//
+// Linear model (implemented): the boundary value problem is solved on the mean geometry (calm
+// surface z = 0, body at rest), so the Cauchy matrix is factorised once for the whole run and
+// A_jk is constant; the hydrodynamic pressure -rho phi_t is integrated over the mean wetted body,
+// while the hydrostatic pressure -rho g z is integrated over the body in its displaced position
+// (hydrostaticLoads), which is where the restoring comes from. Time stepping: classical RK4 on the
+// surface (eta, phi) and, for a free body, its displacement and velocity.
+#include <memory>
+#include <optional>
+
+#include "solver/section/body_motion.hpp"
+#include "solver/section/external_field.hpp"
+#include "solver/section/free_surface.hpp"
+#include "solver/section/loads.hpp"
+
+namespace ssfsrvm::section {
+
+struct FlowSpec {
+  DomainSpec domain;
+  double rho = 1000.0, g = 9.81;
+  Beach beach;
+  std::optional<PressurePatch> patch;
+  SurfaceModel model = SurfaceModel::Linear;
+  int smooth_every = 0;  // steps between 5-point smoothings of the surface (0: never)
+  cplx ref = 0;          // reference point of the body motion and of the moments (mean position)
+};
+
+class SectionFlow {
+public:
+  // body: the section at rest (nullptr: an empty tank). Throws InputError for a bad section or depth.
+  SectionFlow(const Contour* body, const FlowSpec& spec, std::shared_ptr<const ExternalField> field = nullptr);
+
+  const FlowSpec& spec() const { return spec_; }
+  const Domain& domain() const { return solver_->domain(); }
+  const CauchySolver& solver() const { return *solver_; }
+  bool hasBody() const { return body_.has_value(); }
+  // A_jk of the mean position about ref (the mode problems of loads.hpp).
+  const Mat3d& addedMass() const { return a_; }
+
+  // Free-surface nodes (intersections and wall corners included), the order of the state vectors.
+  const std::vector<int>& surfaceNodes() const { return surf_; }
+  std::size_t surfaceSize() const { return surf_.size(); }
+  // Index into the state vectors of the surface node closest to y (on the chain that holds y).
+  std::size_t surfaceIndexNear(double y) const;
+  double surfaceY(std::size_t i) const { return domain().z[surf_[i]].real(); }
+
+  struct Evaluation {
+    Eigen::VectorXd deta, dphi;  // surface rates
+    Vec3d rest = Vec3d::Zero();  // A_4 hydrodynamic part: rho oint phi_t0 N ds (no body acceleration)
+  };
+  // Rates of the surface and the hydrodynamic rest force at time t for the surface state and the
+  // body velocity (of ref: sway, heave, roll rate).
+  Evaluation evaluate(double t, const Eigen::VectorXd& eta, const Eigen::VectorXd& phi, const Vec3d& body_velocity) const;
+
+  // Hydrostatic loads about the displaced reference point, the body displaced by x.
+  Vec3d hydrostatic(const Eigen::Vector3d& x) const;
+
+  void smooth(Eigen::VectorXd& eta, Eigen::VectorXd& phi) const;
+
+private:
+  FlowSpec spec_;
+  std::optional<Contour> body_;
+  std::shared_ptr<const ExternalField> field_;
+  std::unique_ptr<CauchySolver> solver_;
+  Mat3d a_ = Mat3d::Zero();
+  std::vector<int> surf_;
+  std::vector<int> slot_;  // node -> surface index or -1
+  std::vector<std::vector<std::size_t>> chains_;  // surface indices of each chain, increasing y
+  std::vector<double> nu_;  // beach damping per surface index
+};
+
+// Records of a run: time, body kinematics, hydrodynamic load (-rho phi_t over the mean body:
+// radiation and the rest), hydrostatic load and wave elevations at the probes.
+struct Record {
+  std::vector<double> t;
+  std::vector<Eigen::Vector3d> x, v, hydrodynamic, hydrostatic;
+  std::vector<std::vector<double>> probe;  // [probe][sample]
+  std::vector<double> probe_y;             // m, the surface nodes used as probes
+};
+
+// Prescribed body motion from t = 0 (calm water) to t_end with step dt.
+Record runPrescribed(const SectionFlow& flow, const MotionHistory& motion, double t_end, double dt,
+                     const std::vector<double>& probes);
+
+// Free motion of a floating body released from `initial` (displacement and velocity) in calm water.
+// Explicit: at each stage (M + A) acc = A_4 + weight + rig loads, A_4 = hydrodynamic rest + hydrostatic.
+Record runFree(const SectionFlow& flow, const FreeBody& body, const Kinematics& initial, double t_end, double dt,
+               const std::vector<double>& probes);
+
+}  // namespace ssfsrvm::section
