@@ -179,7 +179,7 @@ ResolvedHull resolveHull(const HullOptions& h, const ConditionOptions& c) {
   return r;
 }
 
-std::vector<double> parseHeels(const std::string& spec) {
+std::vector<double> parseAngles(const std::string& spec, const std::string& option) {
   std::vector<double> out;
   auto num = [&](const std::string& s) {
     try {
@@ -188,7 +188,7 @@ std::vector<double> parseHeels(const std::string& spec) {
       if (used != s.size()) throw std::invalid_argument(s);
       return v;
     } catch (const std::exception&) {
-      throw InputError("--gz", fmt::format("'{}' is not a number (use a:step:b or a,b,c in degrees)", s));
+      throw InputError(option, fmt::format("'{}' is not a number (use a:step:b or a,b,c in degrees)", s));
     }
   };
   if (spec.find(':') != std::string::npos) {
@@ -198,7 +198,7 @@ std::vector<double> parseHeels(const std::string& spec) {
     std::getline(ss, st, ':');
     std::getline(ss, b, ':');
     const double lo = num(a), step = num(st), hi = num(b);
-    if (!(step > 0) || hi < lo) throw InputError("--gz", fmt::format("'{}' is not a range a:step:b", spec));
+    if (!(step > 0) || hi < lo) throw InputError(option, fmt::format("'{}' is not a range a:step:b", spec));
     for (int k = 0; lo + k * step <= hi + 1e-9 * step; ++k) out.push_back((lo + k * step) * M_PI / 180.0);
   } else {
     std::stringstream ss(spec);
@@ -206,7 +206,7 @@ std::vector<double> parseHeels(const std::string& spec) {
     while (std::getline(ss, item, ',')) out.push_back(num(item) * M_PI / 180.0);
   }
   for (double h : out)
-    if (std::abs(h) >= M_PI / 2) throw InputError("--gz", "heel angles must lie within (-90, 90) degrees");
+    if (std::abs(h) >= M_PI / 2) throw InputError(option, "angles must lie within (-90, 90) degrees");
   return out;
 }
 

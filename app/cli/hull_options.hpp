@@ -43,7 +43,8 @@ struct ResolvedHull {
 // default hull, the draft and KG default to its design values. Prints mesh warnings to stderr.
 ResolvedHull resolveHull(const HullOptions& hull, const ConditionOptions& condition);
 
-// Parses "a:step:b" or "a,b,c" (degrees) into radians.
-std::vector<double> parseHeels(const std::string& spec);
+// Parses "a:step:b" or "a,b,c" (degrees) into radians, within (-90, 90); `option` names it in errors.
+std::vector<double> parseAngles(const std::string& spec, const std::string& option);
+inline std::vector<double> parseHeels(const std::string& spec) { return parseAngles(spec, "--gz"); }
 
 }  // namespace ssfsrvm::app

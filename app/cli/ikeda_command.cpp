@@ -25,26 +25,11 @@ struct IkedaCliOptions {
   bool json = false;
 };
 
+// Roll amplitudes of the sweep: a:step:b in degrees, all positive.
 std::vector<double> parseSweep(const std::string& spec) {
-  auto num = [&](const std::string& s) {
-    try {
-      std::size_t used = 0;
-      const double v = std::stod(s, &used);
-      if (used != s.size()) throw std::invalid_argument(s);
-      return v;
-    } catch (const std::exception&) {
-      throw InputError("--sweep", fmt::format("'{}' is not a number (use a:step:b in degrees)", s));
-    }
-  };
-  std::stringstream ss(spec);
-  std::string a, st, b;
-  std::getline(ss, a, ':');
-  std::getline(ss, st, ':');
-  std::getline(ss, b, ':');
-  const double lo = num(a), step = num(st), hi = num(b);
-  if (!(lo > 0) || !(step > 0) || hi < lo) throw InputError("--sweep", fmt::format("'{}' is not a range a:step:b (deg, a > 0)", spec));
-  std::vector<double> out;
-  for (int k = 0; lo + k * step <= hi + 1e-9 * step; ++k) out.push_back((lo + k * step) * M_PI / 180.0);
+  const std::vector<double> out = parseAngles(spec, "--sweep");
+  if (spec.find(':') == std::string::npos || out.empty() || !(out.front() > 0))
+    throw InputError("--sweep", fmt::format("'{}' is not a range a:step:b (deg, a > 0)", spec));
   return out;
 }
 

@@ -11,22 +11,7 @@ file(WRITE ${WORK}/nan.stl "solid x\n facet normal 0 0 1\n  outer loop\n   verte
 # A unit cube lying at z = 5..6: it never reaches the waterline at a draft of 1 m.
 file(WRITE ${WORK}/high.obj "v 0 0 5\nv 1 0 5\nv 0 1 5\nv 1 1 5\nv 0 0 6\nv 1 0 6\nv 0 1 6\nv 1 1 6\nf 1 3 4\nf 1 4 2\nf 5 6 8\nf 5 8 7\nf 1 2 6\nf 1 6 5\nf 3 7 8\nf 3 8 4\nf 1 5 7\nf 1 7 3\nf 2 4 8\nf 2 8 6\n")
 
-set(failures 0)
-function(expect_bad name expected)
-  execute_process(COMMAND ${EXE} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  string(STRIP "${err}" err)
-  string(REGEX MATCHALL "\n" lines "${err}")
-  list(LENGTH lines nl)
-  if(NOT rc EQUAL 2)
-    message(SEND_ERROR "${name}: exit code ${rc}, expected 2 (stderr: ${err})")
-  elseif(NOT err MATCHES "${expected}")
-    message(SEND_ERROR "${name}: stderr '${err}' does not match '${expected}'")
-  elseif(NOT nl EQUAL 0)
-    message(SEND_ERROR "${name}: expected one line on stderr, got: ${err}")
-  else()
-    message(STATUS "ok ${name}: ${err}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
 
 expect_bad(missing_file "missing.stl: no such file" hydrostatics --hull ${WORK}/missing.stl --draft 1)
 expect_bad(empty_file "empty.stl: the file is empty" hydrostatics --hull ${WORK}/empty.stl --draft 1)

@@ -1,21 +1,6 @@
 # `ssfsrvm section forced|decay`: a quick forced run with --json, and bad input (exit code 2, one line
 # on stderr naming the option and the problem).
-set(failures 0)
-function(expect_bad name expected)
-  execute_process(COMMAND ${EXE} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  string(STRIP "${err}" err)
-  string(REGEX MATCHALL "\n" lines "${err}")
-  list(LENGTH lines nl)
-  if(NOT rc EQUAL 2)
-    message(SEND_ERROR "${name}: exit code ${rc}, expected 2 (stderr: ${err})")
-  elseif(NOT err MATCHES "${expected}")
-    message(SEND_ERROR "${name}: stderr '${err}' does not match '${expected}'")
-  elseif(NOT nl EQUAL 0)
-    message(SEND_ERROR "${name}: expected one line on stderr, got: ${err}")
-  else()
-    message(STATUS "ok ${name}: ${err}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
 
 # A coarse, short run: only the interface is checked here (the numbers are checked in test_solver_section).
 set(quick --cycles 8 --points-per-wavelength 16 --steps-per-period 30 --panels 40)

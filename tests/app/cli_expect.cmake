@@ -1,0 +1,17 @@
+# Shared by the CLI test scripts: expect_bad(NAME REGEX ARGS...) runs ${EXE} ARGS and checks exit
+# code 2 with exactly one line on stderr that matches REGEX.
+function(expect_bad name expected)
+  execute_process(COMMAND ${EXE} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  string(STRIP "${err}" err)
+  string(REGEX MATCHALL "\n" lines "${err}")
+  list(LENGTH lines nl)
+  if(NOT rc EQUAL 2)
+    message(SEND_ERROR "${name}: exit code ${rc}, expected 2 (stderr: ${err})")
+  elseif(NOT err MATCHES "${expected}")
+    message(SEND_ERROR "${name}: stderr '${err}' does not match '${expected}'")
+  elseif(NOT nl EQUAL 0)
+    message(SEND_ERROR "${name}: expected one line on stderr, got: ${err}")
+  else()
+    message(STATUS "ok ${name}: ${err}")
+  endif()
+endfunction()
