@@ -115,6 +115,7 @@ void addIkedaCommand(CLI::App& app, Runner& run) {
       else omega = std::sqrt(o.g * h.gm) / o.kxx.value_or(0.4 * h.beam);
       if (!(omega > 0)) throw InputError("ikeda", "the roll frequency must be positive");
       if (!o.amplitude_deg && o.sweep.empty()) throw InputError("ikeda", "give --amplitude DEG or --sweep a:step:b");
+      const std::vector<double> sweep = o.sweep.empty() ? std::vector<double>{} : parseSweep(o.sweep);  // check first
       nlohmann::json j;
       if (o.amplitude_deg) {
         const analysis::IkedaCondition c{*o.amplitude_deg * M_PI / 180.0, omega, o.speed};
@@ -123,7 +124,7 @@ void addIkedaCommand(CLI::App& app, Runner& run) {
         else printComponents(h, c, b);
       }
       if (!o.sweep.empty()) {
-        const analysis::IkedaSweep s = analysis::ikedaSweep(h, omega, o.speed, parseSweep(o.sweep));
+        const analysis::IkedaSweep s = analysis::ikedaSweep(h, omega, o.speed, sweep);
         if (o.json) {
           nlohmann::json a = nlohmann::json::array();
           for (std::size_t k = 0; k < s.amplitude.size(); ++k) {
