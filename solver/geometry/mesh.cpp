@@ -34,7 +34,9 @@ struct CellKey {
 };
 struct CellHash {
   std::size_t operator()(const CellKey& c) const {
-    return static_cast<std::size_t>(c.i * 73856093 ^ c.j * 19349663 ^ c.k * 83492791);
+    // Unsigned arithmetic: the products wrap by definition (signed overflow would be undefined).
+    const auto u = [](std::int64_t v) { return static_cast<std::uint64_t>(v); };
+    return static_cast<std::size_t>(u(c.i) * 73856093u ^ u(c.j) * 19349663u ^ u(c.k) * 83492791u);
   }
 };
 
