@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
-#include <unordered_map>
 
 #include "solver/common/error.hpp"
 
@@ -73,23 +72,13 @@ void addClipped(Sums& s, const Vec3& a, const Vec3& b, const Vec3& c, bool momen
   for (int k = 1; k + 1 < n; ++k) s.add(poly[0], poly[k], poly[k + 1], moments);
 }
 
-std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(a) << 32) | b;
-}
 
 }  // namespace
 
 HydrostaticModel::HydrostaticModel(const TriMesh& mesh) : mesh_(mesh) {
   // Single-precision STL coordinates are good to ~1e-7 relative; a lid that far from z = 0 is in it.
   flat_ = 1e-7 * mesh.bounds().diagonal();
-  std::unordered_map<std::uint64_t, int> use;
-  use.reserve(mesh.triangles.size() * 2);
-  for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) ++use[edgeKey(t[k], t[(k + 1) % 3])];
-  for (const auto& [key, n] : use)
-    if (n == 1)
-      open_edges_.push_back({static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key & 0xffffffffu)});
+  open_edges_ = openEdges(mesh);
 }
 
 double HydrostaticModel::volumeAt(const FloatingPosition& pos) const {

@@ -20,6 +20,21 @@ double TriMesh::area() const {
   return a;
 }
 
+std::unordered_map<std::uint64_t, int> edgeUse(const TriMesh& mesh) {
+  std::unordered_map<std::uint64_t, int> use;
+  use.reserve(mesh.triangles.size() * 2);
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) ++use[edgeKey(t[k], t[(k + 1) % 3])];
+  return use;
+}
+
+std::vector<std::array<std::uint32_t, 2>> openEdges(const TriMesh& mesh) {
+  std::vector<std::array<std::uint32_t, 2>> open;
+  for (const auto& [key, n] : edgeUse(mesh))
+    if (n == 1) open.push_back(edgeVertices(key));
+  return open;
+}
+
 void append(TriMesh& a, const TriMesh& b) {
   const auto base = static_cast<std::uint32_t>(a.vertices.size());
   a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
@@ -40,10 +55,6 @@ struct CellHash {
   }
 };
 
-std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(a) << 32) | b;
-}
 
 }  // namespace
 

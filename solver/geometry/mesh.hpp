@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace ssfsrvm::geometry {
@@ -31,6 +32,19 @@ struct TriMesh {
   Vec3 corner(std::size_t tri, int k) const { return vertices[triangles[tri][k]]; }
   double area() const;
 };
+
+// Key of an undirected edge: its two vertex indices, the smaller in the high half.
+inline std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(a) << 32) | b;
+}
+inline std::array<std::uint32_t, 2> edgeVertices(std::uint64_t key) {
+  return {static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key & 0xffffffffu)};
+}
+// How many triangles use each edge (1: open there, 2: manifold, more: non-manifold).
+std::unordered_map<std::uint64_t, int> edgeUse(const TriMesh& mesh);
+// The edges used by one triangle only.
+std::vector<std::array<std::uint32_t, 2>> openEdges(const TriMesh& mesh);
 
 // Appends b to a (vertex indices of b shifted).
 void append(TriMesh& a, const TriMesh& b);

@@ -3,17 +3,12 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <numeric>
-#include <unordered_map>
 
 #include "solver/common/error.hpp"
 
 namespace ssfsrvm::geometry {
 
 namespace {
-std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(a) << 32) | b;
-}
 
 std::size_t find(std::vector<std::size_t>& parent, std::size_t x) {
   while (parent[x] != x) x = parent[x] = parent[parent[x]];
@@ -38,8 +33,6 @@ MeshReport checkMesh(const TriMesh& mesh) {
   const double scale = r.bounds.diagonal();
   if (!(scale > 0)) throw InputError(mesh.name, "all vertices coincide: the mesh has no extent");
 
-  std::unordered_map<std::uint64_t, int> edge_use;
-  edge_use.reserve(mesh.triangles.size() * 2);
   std::vector<std::size_t> parent(mesh.vertices.size());
   std::iota(parent.begin(), parent.end(), std::size_t{0});
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
@@ -47,15 +40,14 @@ MeshReport checkMesh(const TriMesh& mesh) {
     const double a2 = (mesh.corner(t, 1) - mesh.corner(t, 0)).cross(mesh.corner(t, 2) - mesh.corner(t, 0)).norm();
     if (a2 <= 1e-14 * scale * scale) ++r.degenerate_triangles;
     for (int k = 0; k < 3; ++k) {
-      ++edge_use[edgeKey(tr[k], tr[(k + 1) % 3])];
       parent[find(parent, tr[k])] = find(parent, tr[(k + 1) % 3]);
     }
   }
   r.boundary_lowest_z = std::numeric_limits<double>::infinity();
-  for (const auto& [key, uses] : edge_use) {
+  for (const auto& [key, uses] : edgeUse(mesh)) {
     if (uses == 1) {
       ++r.boundary_edges;
-      const auto a = static_cast<std::uint32_t>(key >> 32), b = static_cast<std::uint32_t>(key & 0xffffffffu);
+      const auto [a, b] = edgeVertices(key);
       r.boundary_lowest_z = std::min({r.boundary_lowest_z, mesh.vertices[a].z(), mesh.vertices[b].z()});
     } else if (uses > 2) {
       ++r.non_manifold_edges;

@@ -44,19 +44,8 @@ Vec3 axisVector(const std::string& name, const char* option) {
 }
 
 bool openAlongCentrePlane(const TriMesh& mesh, double seam) {
-  std::unordered_map<std::uint64_t, int> use;
-  for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) {
-      std::uint32_t a = t[k], b = t[(k + 1) % 3];
-      if (a > b) std::swap(a, b);
-      ++use[(static_cast<std::uint64_t>(a) << 32) | b];
-    }
-  for (const auto& [key, n] : use) {
-    if (n != 1) continue;
-    const Vec3& a = mesh.vertices[key >> 32];
-    const Vec3& b = mesh.vertices[key & 0xffffffffu];
-    if (std::abs(a.y()) <= seam && std::abs(b.y()) <= seam) return true;
-  }
+  for (const auto& [a, b] : openEdges(mesh))
+    if (std::abs(mesh.vertices[a].y()) <= seam && std::abs(mesh.vertices[b].y()) <= seam) return true;
   return false;
 }
 

@@ -29,15 +29,6 @@ double Contour::length() const {
 
 namespace {
 
-std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(a) << 32) | b;
-}
-
-}  // namespace
-
-namespace {
-
 template <class TriangleRange>
 std::vector<Contour> sliceTriangles(const TriMesh& mesh, const TriangleRange& triangles, double x_cut);
 
