@@ -8,4 +8,9 @@ target_sources(ssfsrvm_solver PRIVATE
   section_flow.cpp
   forced_motion.cpp
   mel_tank.cpp
+  station_model.cpp
 )
+# The random vortex method of a station (issue 4).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vortex/CMakeLists.txt)
+  add_subdirectory(vortex)
+endif()

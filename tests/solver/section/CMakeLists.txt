@@ -9,6 +9,7 @@ ssfsrvm_add_gtest(test_solver_section
     test_wavemaker.cpp
     test_depth_errors.cpp
     test_mel.cpp
+    test_station_model.cpp
   LIBS ssfsrvm_solver)
 target_include_directories(test_solver_section PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 
@@ -21,3 +22,8 @@ target_include_directories(test_solver_section_validation PRIVATE ${CMAKE_SOURCE
 # The command line: `ssfsrvm section forced|decay` (tests/app/section_cli.cmake).
 add_test(NAME cli_section
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ssfsrvm> -P ${CMAKE_SOURCE_DIR}/tests/app/section_cli.cmake)
+
+# The random vortex method (tests/solver/section/vortex).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vortex/CMakeLists.txt)
+  add_subdirectory(vortex)
+endif()
