@@ -8,7 +8,9 @@
 #include <optional>
 
 #include "app/cli/commands.hpp"
+#include "solver/analysis/csv.hpp"
 #include "solver/analysis/decay.hpp"
+#include "solver/analysis/pmm.hpp"
 #include "solver/common/error.hpp"
 
 namespace ssfsrvm::app {
@@ -43,10 +45,67 @@ void printDecay(const analysis::DecayResult& r) {
                s.period, s.b_eq_hat ? *s.b_eq_hat : s.p_eq);
 }
 
+struct PmmCliOptions {
+  std::string file, time_column = "t", force_column = "Y", moment_column = "N", heave_column, pitch_column;
+  analysis::PmmTest test;
+  bool yaw = false, json = false;
+};
+
+void addPmmCommand(CLI::App& analyze, Runner& run) {
+  auto* cmd = analyze.add_subcommand(
+      "pmm",
+      "Hydrodynamic derivatives of a pure-sway (or --yaw: pure-yaw) PMM record by first-harmonic analysis over "
+      "whole periods, non-dimensional as seed 001 section 4.1; mean sinkage and trim when their columns are given");
+  static PmmCliOptions o;
+  cmd->add_option("file", o.file, "Record (CSV): time, sway force Y (N, +port), yaw moment N (N m, +bow to port)")
+      ->required();
+  cmd->add_option("--time-column", o.time_column, "Time column (s)")->capture_default_str();
+  cmd->add_option("--force-column", o.force_column, "Sway force column (N)")->capture_default_str();
+  cmd->add_option("--moment-column", o.moment_column, "Yaw moment column (N m)")->capture_default_str();
+  cmd->add_option("--heave-column", o.heave_column, "Heave column (m, +up), for the mean sinkage");
+  cmd->add_option("--pitch-column", o.pitch_column, "Pitch column (rad, +bow down), for the mean trim");
+  cmd->add_option("--u", o.test.u, "Carriage speed (m/s)")->required()->check(CLI::PositiveNumber);
+  cmd->add_option("--ymax", o.test.y_max, "Sway amplitude (m)")->required()->check(CLI::PositiveNumber);
+  cmd->add_option("--period", o.test.period, "Motion period (s)")->required()->check(CLI::PositiveNumber);
+  cmd->add_option("--lpp", o.test.lpp, "Length between perpendiculars (m)")->required()->check(CLI::PositiveNumber);
+  cmd->add_option("--rho", o.test.rho, "Water density (kg/m^3)")->capture_default_str();
+  cmd->add_option("--t-start", o.test.t_start, "Start of the analysis window (s)")->capture_default_str();
+  cmd->add_option("--t-end", o.test.t_end, "End of the analysis window (s); default: the end of the record");
+  cmd->add_flag("--yaw", o.yaw, "Pure yaw (heading along the path): gives Yr, Yrdot, Nr, Nrdot");
+  cmd->add_flag("--json", o.json, "Print JSON: Yv, Yvdot, Nv, Nvdot (or Yr...), sinkage, trim, Y_mean, N_mean, periods");
+  cmd->callback([&run] {
+    run = [] {
+      o.test.motion = o.yaw ? analysis::PmmMotion::PureYaw : analysis::PmmMotion::PureSway;
+      const analysis::Table table = analysis::readTable(o.file);
+      analysis::PmmRecord rec;
+      rec.t = table.numbers(o.time_column);
+      rec.sway_force = table.numbers(o.force_column);
+      rec.yaw_moment = table.numbers(o.moment_column);
+      if (!o.heave_column.empty()) rec.heave = table.numbers(o.heave_column);
+      if (!o.pitch_column.empty()) rec.pitch = table.numbers(o.pitch_column);
+      const analysis::PmmResult r = analysis::analysePmm(o.test, rec);
+      auto j = analysis::pmmJson(o.test, r);
+      j["file"] = o.file;
+      if (o.json) {
+        std::cout << j.dump(2) << "\n";
+        return 0;
+      }
+      const bool sway = !o.yaw;
+      fmt::print("record   {}\nwindow   {:.3f} .. {:.3f} s ({} periods)\n", o.file, r.y_fit.t0, r.y_fit.t1, r.y_fit.periods);
+      fmt::print("{:<7}{:12.5f}\n{:<7}{:12.5f}\n{:<7}{:12.5f}\n{:<7}{:12.5f}\n", sway ? "Yv" : "Yr", r.y_rate,
+                 sway ? "Yvdot" : "Yrdot", r.y_acc, sway ? "Nv" : "Nr", r.n_rate, sway ? "Nvdot" : "Nrdot", r.n_acc);
+      if (r.sinkage) fmt::print("sinkage{:12.6f}  (mean heave / Lpp, + up)\n", *r.sinkage);
+      if (r.trim) fmt::print("trim   {:12.6f}  (mean pitch, rad, + bow down)\n", *r.trim);
+      return 0;
+    };
+  });
+}
+
 }  // namespace
 
 void addAnalyzeCommand(CLI::App& app, Runner& run) {
-  auto* analyze = app.add_subcommand("analyze", "Analyse records (roll decays)");
+  auto* analyze = app.add_subcommand("analyze", "Analyse records (roll decays, PMM tests)");
+  addPmmCommand(*analyze, run);
   analyze->require_subcommand(1);
   auto* cmd = analyze->add_subcommand(
       "decay",

@@ -4,4 +4,6 @@ target_sources(ssfsrvm_solver PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/decay.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/ikeda.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/radiation2d.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/harmonic.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/pmm.cpp
 )

@@ -5,6 +5,8 @@ ssfsrvm_add_gtest(test_solver_analysis
     test_ikeda.cpp
     test_radiation2d.cpp
     test_ensemble.cpp
+    test_harmonic.cpp
+    test_pmm.cpp
   LIBS ssfsrvm_solver
   LABELS analysis)
 target_include_directories(test_solver_analysis PRIVATE ${CMAKE_SOURCE_DIR}/tests)
