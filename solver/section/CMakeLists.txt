@@ -9,6 +9,7 @@ target_sources(ssfsrvm_solver PRIVATE
   forced_motion.cpp
   mel_tank.cpp
   station_model.cpp
+  flow_station.cpp
 )
 # The random vortex method of a station (issue 4).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vortex/CMakeLists.txt)

@@ -62,6 +62,8 @@ SectionFlow::Evaluation SectionFlow::evaluate(double t, const Eigen::VectorXd& e
   std::vector<double> pk(n, 0.0), sk(n, 0.0);
   for (std::size_t i = 0; i < m; ++i) pk[surf_[i]] = phi(static_cast<Eigen::Index>(i));
   for (int b : d.body) sk[b] = rigidStreamFunction(d.z[b], spec_.ref, vel);
+  if (body_psi_.size() == n)
+    for (int b : d.body) sk[b] += body_psi_[b];
   if (field_ && field_->active()) {
     // Subtract the external field from the boundary data (external_field.hpp).
     std::vector<cplx> f;

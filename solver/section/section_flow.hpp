@@ -60,7 +60,14 @@ public:
 
   void smooth(Eigen::VectorXd& eta, Eigen::VectorXd& phi) const;
 
+  // An extra stream function on the body nodes (indexed by domain node, empty: none), added to the
+  // rigid one in the body condition: the normal velocity of a contour that deforms (forward speed).
+  void setBodyStreamFunction(std::vector<double> psi) { body_psi_ = std::move(psi); }
+  // The external field the flow was built with (nullptr: none).
+  const ExternalField* field() const { return field_.get(); }
+
 private:
+  std::vector<double> body_psi_;
   FlowSpec spec_;
   std::optional<Contour> body_;
   std::shared_ptr<const ExternalField> field_;

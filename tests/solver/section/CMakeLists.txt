@@ -10,6 +10,7 @@ ssfsrvm_add_gtest(test_solver_section
     test_depth_errors.cpp
     test_mel.cpp
     test_station_model.cpp
+    test_flow_station.cpp
   LIBS ssfsrvm_solver)
 target_include_directories(test_solver_section PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 

@@ -1,0 +1,202 @@
+#include "solver/section/flow_station.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "solver/common/error.hpp"
+
+namespace ssfsrvm::section {
+
+namespace {
+
+using Eigen::VectorXd;
+
+// Signed distance of p to a closed polygon: > 0 outside (in the fluid), < 0 inside.
+double signedDistance(const Contour& loop, cplx p) {
+  const auto& q = loop.points;
+  const std::size_t n = q.size();
+  double best = 1e300;
+  bool inside = false;
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const cplx a(q[j].x(), q[j].y()), b(q[i].x(), q[i].y());
+    const cplx ab = b - a;
+    const double l2 = std::norm(ab);
+    const double s = l2 > 0 ? std::clamp(((p - a) * std::conj(ab)).real() / l2, 0.0, 1.0) : 0.0;
+    best = std::min(best, std::abs(p - (a + s * ab)));
+    // Crossing test (ray toward +y).
+    if ((a.imag() > p.imag()) != (b.imag() > p.imag())) {
+      const double yc = a.real() + (p.imag() - a.imag()) / (b.imag() - a.imag()) * ab.real();
+      if (p.real() < yc) inside = !inside;
+    }
+  }
+  return inside ? -best : best;
+}
+
+bool sameLoops(const std::vector<Contour>& a, const std::vector<Contour>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (a[k].points.size() != b[k].points.size() || a[k].closed != b[k].closed) return false;
+    for (std::size_t i = 0; i < a[k].points.size(); ++i)
+      if (a[k].points[i] != b[k].points[i]) return false;
+  }
+  return true;
+}
+
+class FlowStation final : public StationModel {
+public:
+  explicit FlowStation(const StationSpec& spec) : spec_(spec) {
+    if (spec.viscous)
+      throw InputError("station", "the viscous (random vortex) station is not available in this build");
+    rebuild(nullptr);
+    eta_ = VectorXd::Zero(static_cast<Eigen::Index>(flow_->surfaceSize()));
+    phi_ = eta_;
+  }
+
+  void setSection(const std::vector<Contour>& loops, cplx ref) override {
+    const bool same = sameLoops(loops, loops_) && ref == spec_.flow.ref;
+    if (same) {
+      // Unchanged since the last call: the contour is at rest over the step that ends now.
+      if (time_ > section_time_) {
+        rate_from_ = body_, rate_dt_ = time_ - section_time_, section_time_ = time_;
+        flow_->setBodyStreamFunction({});
+      }
+      return;
+    }
+    // Which loop is the body: one piercing loop; dry loops are drawn only.
+    int body = -1;
+    for (std::size_t k = 0; k < loops.size(); ++k) {
+      const auto& pts = loops[k].points;
+      if (pts.size() < 3) throw InputError(fmt::format("station section loop {}", k), "fewer than 3 points");
+      double zmin = 1e300, zmax = -1e300;
+      for (const auto& p : pts) zmin = std::min(zmin, p.y()), zmax = std::max(zmax, p.y());
+      if (zmin >= 0) continue;  // dry
+      if (zmax <= 0)
+        throw InputError(fmt::format("station section loop {}", k),
+                         "a fully submerged loop (bulb, skeg or keel below the surface) is not supported by the "
+                         "section flow: it handles one body piercing the surface");
+      if (body >= 0)
+        throw InputError(fmt::format("station section loop {}", k),
+                         fmt::format("a second loop piercing the surface (loop {} pierces it too): twin hulls are "
+                                     "not supported by the section flow", body));
+      body = static_cast<int>(k);
+    }
+    // Old surface state, for the interpolation.
+    std::vector<std::array<double, 3>> old;
+    for (std::size_t i = 0; i < flow_->surfaceSize(); ++i)
+      old.push_back({flow_->surfaceY(i), eta_(static_cast<Eigen::Index>(i)), phi_(static_cast<Eigen::Index>(i))});
+    std::sort(old.begin(), old.end());
+    // The previous body at the previous time, for the deformation rate.
+    if (time_ > section_time_) {
+      rate_from_ = body_;
+      rate_dt_ = time_ - section_time_;
+    }
+    section_time_ = time_;
+    loops_ = loops;
+    spec_.flow.ref = ref;
+    body_ = body >= 0 ? std::optional<Contour>(loops[static_cast<std::size_t>(body)]) : std::nullopt;
+    rebuild(body_ ? &*body_ : nullptr);
+    const std::size_t m = flow_->surfaceSize();
+    eta_.resize(static_cast<Eigen::Index>(m));
+    phi_.resize(static_cast<Eigen::Index>(m));
+    for (std::size_t i = 0; i < m; ++i) {
+      const double y = flow_->surfaceY(i);
+      double e = 0, p = 0;
+      if (!old.empty()) {
+        auto it = std::lower_bound(old.begin(), old.end(), std::array<double, 3>{y, -1e300, -1e300});
+        if (it == old.begin()) e = old.front()[1], p = old.front()[2];
+        else if (it == old.end()) e = old.back()[1], p = old.back()[2];
+        else {
+          const auto& b = *it;
+          const auto& a = *(it - 1);
+          const double s = b[0] > a[0] ? (y - a[0]) / (b[0] - a[0]) : 0.0;
+          e = a[1] + s * (b[1] - a[1]), p = a[2] + s * (b[2] - a[2]);
+        }
+      }
+      eta_(static_cast<Eigen::Index>(i)) = e;
+      phi_(static_cast<Eigen::Index>(i)) = p;
+    }
+    // Normal velocity of the deforming contour as a stream function on the new body nodes.
+    std::vector<double> psi;
+    if (body_ && rate_from_ && rate_dt_ > 0) {
+      const Domain& d = flow_->domain();
+      psi.assign(d.size(), 0.0);
+      double acc = 0, vprev = 0;
+      for (std::size_t k = 0; k < d.body.size(); ++k) {
+        const cplx p = d.z[d.body[k]];
+        const double vn = signedDistance(*rate_from_, p) / rate_dt_;
+        if (k > 0) acc += 0.5 * (vn + vprev) * std::abs(p - d.z[d.body[k - 1]]);
+        psi[d.body[k]] = acc;
+        vprev = vn;
+      }
+      const double mid = 0.5 * (psi[d.body.front()] + psi[d.body.back()]);
+      for (int b : d.body) psi[b] -= mid;
+    }
+    flow_->setBodyStreamFunction(std::move(psi));
+  }
+
+  SectionLoads loads(double t, const Kinematics& k) override {
+    SectionLoads l;
+    if (!flow_->hasBody()) return l;
+    const auto ev = flow_->evaluate(t, eta_, phi_, k.v);
+    l.added_mass = flow_->addedMass();
+    l.rest = ev.rest + flow_->hydrostatic(k.x);
+    return l;
+  }
+
+  void advance(double t, double dt, const StepMotion& m) override {
+    if (!(dt > 0)) throw InputError("station advance", fmt::format("the step must be positive (dt = {})", dt));
+    const auto n = static_cast<Eigen::Index>(flow_->surfaceSize());
+    auto rate = [&](double s, const VectorXd& e, const VectorXd& p, VectorXd& de, VectorXd& dp) {
+      const Kinematics k = m.at(s);
+      const auto ev = flow_->evaluate(t + s * dt, e, p, k.v);
+      de = ev.deta, dp = ev.dphi;
+    };
+    VectorXd e1, p1, e2, p2, e3, p3, e4, p4;
+    rate(0.0, eta_, phi_, e1, p1);
+    rate(0.5, eta_ + 0.5 * dt * e1, phi_ + 0.5 * dt * p1, e2, p2);
+    rate(0.5, eta_ + 0.5 * dt * e2, phi_ + 0.5 * dt * p2, e3, p3);
+    rate(1.0, eta_ + dt * e3, phi_ + dt * p3, e4, p4);
+    eta_ += dt / 6 * (e1 + 2 * e2 + 2 * e3 + e4);
+    phi_ += dt / 6 * (p1 + 2 * p2 + 2 * p3 + p4);
+    (void)n;
+    ++steps_;
+    if (spec_.flow.smooth_every > 0 && steps_ % spec_.flow.smooth_every == 0) flow_->smooth(eta_, phi_);
+    time_ = t + dt;
+    x_ = m.end.x;
+  }
+
+  StationView view() const override {
+    StationView v;
+    v.t = time_;
+    const Vec2 c(spec_.flow.ref.real(), spec_.flow.ref.imag());
+    for (const auto& loop : loops_) {
+      const Contour mv = moved(loop, c, x_(2), x_(0), x_(1));
+      std::vector<std::array<double, 2>> o;
+      for (const auto& p : mv.points) o.push_back({p.x(), p.y()});
+      v.body.push_back(std::move(o));
+    }
+    for (std::size_t i = 0; i < flow_->surfaceSize(); ++i)
+      v.surface.push_back({flow_->surfaceY(i), eta_(static_cast<Eigen::Index>(i))});
+    std::sort(v.surface.begin(), v.surface.end());
+    return v;
+  }
+
+private:
+  void rebuild(const Contour* body) { flow_ = std::make_unique<SectionFlow>(body, spec_.flow); }
+
+  StationSpec spec_;
+  std::unique_ptr<SectionFlow> flow_;
+  std::vector<Contour> loops_;
+  std::optional<Contour> body_, rate_from_;
+  double rate_dt_ = 0, section_time_ = 0, time_ = 0;
+  VectorXd eta_, phi_;
+  Eigen::Vector3d x_ = Eigen::Vector3d::Zero();
+  long steps_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<StationModel> makeFlowStation(const StationSpec& spec) { return std::make_unique<FlowStation>(spec); }
+
+}  // namespace ssfsrvm::section

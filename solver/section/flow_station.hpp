@@ -1,0 +1,39 @@
+#pragma once
+// A station plane of the ship driver (station_model.hpp) on the linear section flow
+// (section_flow.hpp): the plane keeps its own free surface (eta, phi at the surface nodes) and,
+// in the viscous mode, its vortex blobs (solver/section/vortex).
+//
+// Geometry changes (forward speed: the hull's cut at chi_i - U t differs every step):
+// setSection() rebuilds the SectionFlow on the new section (one LU per change) and carries the
+// surface state over by linear interpolation in y onto the new surface nodes (across the old body
+// gap: linearly between its two waterline values; beyond the ends: the end values). The contour's
+// own motion between two setSection() calls enters the body condition: each new wetted body node
+// moves normal to itself by its signed distance d to the previous contour (into the fluid
+// positive) in the time between the calls, V_n = d / dt, and the body stream function gets
+// psi_def(s) = int_0^s V_n ds (s from the starboard waterline: the fluid is on the right of that
+// traversal, so d psi / ds is the flux into the fluid), with its constant chosen so
+// that the end values are opposite (the net flux of a growing section leaves equally to both
+// sides). A section that appears or vanishes has no rate (the step it happens in is a jump).
+// Loops: one loop piercing the surface is the body; loops entirely above z = 0 are dry and only
+// drawn; a submerged loop or a second piercing loop throws InputError (the Cauchy domain has one
+// body chain).
+#include <cstdint>
+#include <memory>
+
+#include "solver/section/section_flow.hpp"
+#include "solver/section/station_model.hpp"
+
+namespace ssfsrvm::section {
+
+struct StationSpec {
+  FlowSpec flow;            // domain (half length, depth, panels...), rho, g, beach, patch
+  bool viscous = false;     // random vortex method on (solver/section/vortex)
+  double nu = 1.0e-6;       // m^2/s
+  double core = 0;          // blob core radius, m (0: chosen from panel length and sqrt(2 nu dt), stated)
+  std::uint64_t seed = 1;   // the station's own generator seed
+  double dt = 0;            // step the station will be advanced with (for core choice), s
+};
+
+std::unique_ptr<StationModel> makeFlowStation(const StationSpec& spec);
+
+}  // namespace ssfsrvm::section

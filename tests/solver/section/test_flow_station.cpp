@@ -1,0 +1,213 @@
+// The flow station (solver/section/flow_station): a station plane as the ship driver steps it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "solver/common/error.hpp"
+#include "solver/section/flow_station.hpp"
+
+using namespace ssfsrvm::section;
+
+namespace {
+
+// A deep-ish tank for a 2 m wide box: roll period ~3.7 s, wavelength ~21 m.
+FlowSpec boxTank() {
+  FlowSpec f;
+  const double lam = 21.0;
+  f.domain.depth = lam / 2;
+  f.domain.half_length = 1 + 5 * lam;
+  f.domain.body_panels = 60;
+  f.domain.fs_dx = lam / 20;
+  f.domain.fs_dx_near = lam / 60;
+  f.domain.fs_growth = 1.15;
+  f.domain.closure_dx_max = lam / 8;
+  f.beach = {2 * lam, 2 * M_PI / 3.7};
+  f.ref = cplx(0, -0.4);
+  return f;
+}
+
+// The explicit driver of station_model.hpp: loads -> accelerations -> body (Adams-Bashforth 2 on the
+// velocity, trapezoid on the displacement) -> advance the fluid along the Hermite of that step.
+std::vector<Eigen::Vector3d> driveFree(StationModel& st, const std::vector<Contour>& loops, cplx g_point,
+                                       const FreeBody& b, const Kinematics& init, double dt, int steps, double g) {
+  Mat3d M = Mat3d::Zero();
+  M.diagonal() << b.mass, b.mass, b.inertia;
+  Kinematics k = init;
+  Eigen::Vector3d a_prev = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> xs;
+  for (int n = 0; n <= steps; ++n) {
+    const double t = n * dt;
+    st.setSection(loops, g_point);  // every step, as with forward speed: unchanged here
+    const SectionLoads l = st.loads(t, k);
+    const Eigen::Vector3d a = (M + l.added_mass).partialPivLu().solve(l.rest + Eigen::Vector3d(0, -b.mass * g, 0));
+    xs.push_back(k.x);
+    if (n == steps) break;
+    if (n == 0) a_prev = a;
+    StepMotion m;
+    m.dt = dt;
+    m.start = k;
+    m.end.v = k.v + dt * (1.5 * a - 0.5 * a_prev);
+    m.end.x = k.x + 0.5 * dt * (k.v + m.end.v);
+    st.advance(t, dt, m);
+    a_prev = a;
+    k = m.end;
+  }
+  return xs;
+}
+
+}  // namespace
+
+// Free roll of a box (B 2 m, T 1 m, bilge radius 0.2 m, G 0.6 m above the keel, gyradius 0.4 B)
+// released at 5 degrees: the station driven by the explicit loop above against runFree (RK4 on the
+// same SectionFlow) over two roll periods. The loop is second order: halving dt = T_roll / 60 must
+// cut the largest roll difference by 4 (3 to 5.5 accepted), and at T_roll / 120 it is under 1% of
+// the initial heel (measured: 1.88e-3 rad at 60 steps per period, 4.7e-4 rad at 120).
+TEST(FlowStation, FreeRollReproducesRunFree) {
+  const Contour box = rectangleSection(2.0, 1.0, 0.2, 0.6);
+  const FlowSpec f = boxTank();
+  const double area = 2.0 - (4 - M_PI) * 0.04;
+  FreeBody b;
+  b.mass = 1000 * area;
+  b.inertia = b.mass * 0.8 * 0.8;
+  Kinematics init;
+  init.x(2) = 5 * M_PI / 180;
+  const SectionFlow flow(&box, f);
+  double worst[2] = {0, 0};
+  for (int level = 0; level < 2; ++level) {
+    const int per_period = 60 << level;
+    const double dt = 3.7 / per_period;
+    const int steps = 2 * per_period;
+    const Record r = runFree(flow, b, init, steps * dt, dt, {});
+    StationSpec s;
+    s.flow = f;
+    auto st = makeFlowStation(s);
+    const auto xs = driveFree(*st, {box}, f.ref, b, init, dt, steps, f.g);
+    ASSERT_EQ(xs.size(), r.x.size());
+    double range = 0;
+    for (std::size_t n = 0; n < xs.size(); ++n) {
+      worst[level] = std::max(worst[level], std::abs(xs[n](2) - r.x[n](2)));
+      range = std::max(range, std::abs(r.x[n](2)));
+    }
+    fmt::print("roll, {} steps per period: station vs runFree max difference {:.3g} rad of {:.3g} rad\n", per_period,
+               worst[level], init.x(2));
+    EXPECT_GT(range, 0.5 * init.x(2));  // it did roll
+  }
+  EXPECT_GT(worst[0] / worst[1], 3.0);
+  EXPECT_LT(worst[0] / worst[1], 5.5);
+  EXPECT_LT(worst[1], 0.01 * init.x(2));
+}
+
+// A half-immersed circle growing from radius 1.0 to 1.1 m (forward speed makes a station's section
+// change like this): its deformation velocity is in the body condition, so the fluid it displaces,
+// pi (1.1^2 - 1) / 2 = 0.330 m^2, must appear as the surface's rise int eta dy (linear surface, the
+// mass has not reached the beaches; shallow tank h = 2 m, c = 4.4 m/s, 3.5 s, beaches from 40 m).
+// Tolerance 3% (first-order contour rate, the surface interpolation onto the new nodes near the
+// waterlines). Without the deformation term the rise would be zero.
+TEST(FlowStation, GrowingSectionDisplacesItsArea) {
+  FlowSpec f;
+  f.domain.depth = 2.0;
+  f.domain.half_length = 60;
+  f.domain.body_panels = 60;
+  f.domain.fs_dx = 0.5;
+  f.domain.fs_dx_near = 0.1;
+  f.domain.fs_growth = 1.2;
+  f.domain.closure_dx_max = 0.5;
+  f.beach = {20, 2.0};
+  StationSpec s;
+  s.flow = f;
+  auto st = makeFlowStation(s);
+  const double dt = 0.05, t_grow = 2.0;
+  const int steps = 70;
+  auto radius = [&](double t) { return 1.0 + 0.1 * (t < t_grow ? 0.5 * (1 - std::cos(M_PI * t / t_grow)) : 1.0); };
+  Kinematics rest;
+  for (int n = 0; n < steps; ++n) {
+    st->setSection({circleSection(radius(n * dt), 0.0, 512)}, 0);
+    (void)st->loads(n * dt, rest);
+    st->advance(n * dt, dt, StepMotion{rest, rest, dt});
+  }
+  st->setSection({circleSection(radius(steps * dt), 0.0, 512)}, 0);
+  const StationView v = st->view();
+  double rise = 0;
+  for (std::size_t i = 0; i + 1 < v.surface.size(); ++i) {
+    const auto& a = v.surface[i];
+    const auto& b = v.surface[i + 1];
+    if (a[0] < 0 && b[0] > 0) continue;  // the body gap
+    rise += 0.5 * (a[1] + b[1]) * (b[0] - a[0]);
+  }
+  const double expected = M_PI * (1.21 - 1.0) / 2;
+  fmt::print("growing circle: int eta dy {:.4f} m^2, displaced {:.4f} m^2\n", rise, expected);
+  EXPECT_NEAR(rise, expected, 0.03 * expected);
+}
+
+// No section: the plane is a tank. With a pressure patch it is the body-less SectionFlow driven by
+// runPrescribed (same RK4): probes agree to round-off; loads are zero. Then a heaving circle appears
+// and vanishes again: its waves stay in the plane.
+TEST(FlowStation, EmptySectionIsATank) {
+  FlowSpec f;
+  f.domain.depth = 5.0;
+  f.domain.half_length = 40;
+  f.domain.fs_dx = 0.5;
+  f.domain.closure_dx_max = 1.0;
+  f.beach = {10, 2.5};
+  f.patch = PressurePatch{100.0, 2.5, -5.0, 1.0, 0.0, 2.0};
+  const double dt = 0.05;
+  const int steps = 80;
+  const SectionFlow tank(nullptr, f);
+  const Record r = runPrescribed(tank, [](double) { return Kinematics{}; }, steps * dt, dt, {5.0});
+  StationSpec s;
+  s.flow = f;
+  auto st = makeFlowStation(s);
+  Kinematics rest;
+  for (int n = 0; n < steps; ++n) {
+    st->setSection({}, 0);
+    const auto l = st->loads(n * dt, rest);
+    EXPECT_EQ(l.rest.norm() + l.added_mass.norm(), 0.0);
+    st->advance(n * dt, dt, StepMotion{rest, rest, dt});
+  }
+  const auto v = st->view();
+  double eta = 0;
+  for (const auto& p : v.surface)
+    if (std::abs(p[0] - r.probe_y[0]) < 1e-12) eta = p[1];
+  EXPECT_NEAR(eta, r.probe[0].back(), 1e-12 * (1 + std::abs(eta)));
+  EXPECT_GT(std::abs(eta), 1e-4);  // waves got there
+
+  // A heaving circle for 2 s, then gone.
+  f.patch.reset();
+  s.flow = f;
+  auto st2 = makeFlowStation(s);
+  const auto motion = harmonicMotion(1, 0.05, 2.5, 0.5);
+  const Contour c = circleSection(1.0, 0.0, 512);
+  for (int n = 0; n < 40; ++n) {
+    st2->setSection({c}, 0);
+    st2->advance(n * dt, dt, StepMotion{motion(n * dt), motion((n + 1) * dt), dt});
+  }
+  double before = 0;
+  for (const auto& p : st2->view().surface) before = std::max(before, std::abs(p[1]));
+  st2->setSection({}, 0);
+  const auto l = st2->loads(40 * dt, rest);
+  EXPECT_EQ(l.rest.norm(), 0.0);
+  double after = 0;
+  for (const auto& p : st2->view().surface) after = std::max(after, std::abs(p[1]));
+  EXPECT_GT(before, 1e-3);
+  EXPECT_NEAR(after, before, 0.05 * before);  // interpolated onto the tank's nodes
+  EXPECT_TRUE(st2->view().body.empty());
+  for (int n = 40; n < 60; ++n) st2->advance(n * dt, dt, StepMotion{rest, rest, dt});
+  double later = 0;
+  for (const auto& p : st2->view().surface) later = std::max(later, std::abs(p[1]));
+  EXPECT_GT(later, 0.2 * before);  // the waves travel on
+  EXPECT_LT(later, 2 * before);
+}
+
+TEST(FlowStation, UnsupportedLoopsAreInputErrors) {
+  StationSpec s;
+  s.flow = boxTank();
+  auto st = makeFlowStation(s);
+  const Contour hull = rectangleSection(2.0, 1.0, 0.2, 0.6);
+  const Contour bulb = circleSection(0.2, -2.0, 64);
+  const Contour dry = circleSection(0.2, 3.0, 64);
+  EXPECT_THROW(st->setSection({hull, bulb}, 0), ssfsrvm::InputError);
+  EXPECT_THROW(st->setSection({hull, hull}, 0), ssfsrvm::InputError);
+  EXPECT_NO_THROW(st->setSection({hull, dry}, 0));
+  EXPECT_EQ(st->view().body.size(), 2u);
+}
