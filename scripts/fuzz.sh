@@ -25,7 +25,8 @@ fi
 scripts/setup.sh >/dev/null
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0}  # see the note on libassimp above
 cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz
+# Only the fuzz drivers (and what they link): the rest of the tree is not needed to fuzz.
+cmake --build --preset fuzz --target "${targets[@]/#/fuzz_}"
 for t in "${targets[@]}"; do
   work=build/fuzz/corpus/$t
   mkdir -p "$work"

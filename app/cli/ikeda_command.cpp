@@ -5,11 +5,13 @@
 #include <fmt/format.h>
 #include <iostream>
 #include <optional>
+#include <fstream>
 #include <sstream>
 
 #include "app/cli/commands.hpp"
 #include "app/cli/hull_options.hpp"
 #include "solver/analysis/ikeda.hpp"
+#include "solver/analysis/roll_model.hpp"
 #include "solver/common/error.hpp"
 #include "solver/geometry/hydrostatics.hpp"
 
@@ -21,7 +23,8 @@ struct IkedaCliOptions {
   std::optional<double> amplitude_deg, period, omega, kxx, lpp;
   double speed = 0, nu = 1.14e-6, g = 9.81;
   int stations = 41;
-  std::string sweep, wave = "strip";
+  std::string sweep, wave = "strip", decay_out;
+  double decay_phi0_deg = 10, decay_t_end = 0;
   bool json = false;
 };
 
@@ -76,6 +79,11 @@ void addIkedaCommand(CLI::App& app, Runner& run) {
                   "Kawahara-Maekawa-Ikeda fit)")
       ->check(CLI::IsMember({"strip", "kmi"}))
       ->capture_default_str();
+  cmd->add_option("--decay-out", o.decay_out,
+                  "With --sweep: write the decay (t_s, roll_deg) that Ikeda's B1, B2 predict from a release at "
+                  "--phi0, for overlay on simulated and measured decays (I + A = C / omega^2)");
+  cmd->add_option("--phi0", o.decay_phi0_deg, "Release angle of the predicted decay (deg)")->capture_default_str();
+  cmd->add_option("--decay-t-end", o.decay_t_end, "Length of the predicted decay (s); default 10 periods");
   cmd->add_option("--lpp", o.lpp, "Length between perpendiculars (m); default: the waterline length");
   cmd->add_option("--nu", o.nu, "Kinematic viscosity (m^2/s)")->capture_default_str();
   cmd->add_option("--g", o.g, "Gravity (m/s^2)")->capture_default_str();
@@ -116,6 +124,8 @@ void addIkedaCommand(CLI::App& app, Runner& run) {
       if (!(omega > 0)) throw InputError("ikeda", "the roll frequency must be positive");
       if (!o.amplitude_deg && o.sweep.empty()) throw InputError("ikeda", "give --amplitude DEG or --sweep a:step:b");
       const std::vector<double> sweep = o.sweep.empty() ? std::vector<double>{} : parseSweep(o.sweep);  // check first
+      if (!o.decay_out.empty() && o.sweep.empty())
+        throw InputError("--decay-out", "needs --sweep a:step:b (the predicted decay uses B1 and B2)");
       nlohmann::json j;
       if (o.amplitude_deg) {
         const analysis::IkedaCondition c{*o.amplitude_deg * M_PI / 180.0, omega, o.speed};
@@ -123,8 +133,10 @@ void addIkedaCommand(CLI::App& app, Runner& run) {
         if (o.json) j = analysis::ikedaJson(h, c, b);
         else printComponents(h, c, b);
       }
-      if (!o.sweep.empty()) {
-        const analysis::IkedaSweep s = analysis::ikedaSweep(h, omega, o.speed, sweep);
+      std::optional<analysis::IkedaSweep> swept;
+      if (!o.sweep.empty()) swept = analysis::ikedaSweep(h, omega, o.speed, sweep);
+      if (swept) {
+        const analysis::IkedaSweep& s = *swept;
         if (o.json) {
           nlohmann::json a = nlohmann::json::array();
           for (std::size_t k = 0; k < s.amplitude.size(); ++k) {
@@ -156,6 +168,19 @@ void addIkedaCommand(CLI::App& app, Runner& run) {
           }
           fmt::print("B_eq = B1 + 8/(3 pi) omega phi_a B2:  B1 {:.6g} N m s, B2 {:.6g} N m s^2\n", s.b1, s.b2);
         }
+      }
+      if (!o.decay_out.empty()) {
+        const analysis::IkedaSweep& s = *swept;
+        const double c = h.rho * h.g * h.volume * h.gm;
+        const analysis::RollModel m{c / (omega * omega), s.b1, std::max(s.b2, 0.0), c};
+        const double t_end = o.decay_t_end > 0 ? o.decay_t_end : 10 * 2 * M_PI / omega;
+        const analysis::RollTrace tr = analysis::predictDecay(m, o.decay_phi0_deg * M_PI / 180, t_end, 2 * M_PI / omega / 100);
+        std::ofstream f(o.decay_out);
+        if (!f) throw InputError(o.decay_out, "cannot write the predicted decay");
+        f << "# Roll decay predicted by Ikeda's B1 " << s.b1 << " N m s, B2 " << s.b2 << " N m s^2, I + A " << m.inertia
+          << " kg m^2, C " << c << " N m\nt_s,roll_deg\n";
+        for (std::size_t k = 0; k < tr.t.size(); ++k) f << fmt::format("{:.5f},{:.6f}\n", tr.t[k], tr.phi[k] * 180 / M_PI);
+        if (!o.json) fmt::print("wrote {}\n", o.decay_out);
       }
       if (o.json) std::cout << j.dump(2) << "\n";
       return 0;

@@ -6,4 +6,5 @@ target_sources(ssfsrvm_solver PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/radiation2d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/harmonic.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/pmm.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/roll_model.cpp
 )

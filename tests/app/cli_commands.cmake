@@ -93,3 +93,14 @@ foreach(key Yv Yvdot Nv Nvdot sinkage trim periods)
     message(FATAL_ERROR "analyze pmm --json: no '${key}'\n${OUT}")
   endif()
 endforeach()
+
+# Ikeda's B1, B2 as a predicted decay, read back by the decay analyser (the overlay of issue 10): the
+# default hull (GM 0.040 m, kxx 0.4 B by default) rolls with T = 2 pi kxx / sqrt(g GM) = 1.597 s.
+run(ikeda_decay ikeda --kg 0.147 --sweep 4:4:16 --ikeda-stations 21 --decay-out ${WORK}/ikeda_decay.csv)
+if(NOT EXISTS ${WORK}/ikeda_decay.csv)
+  message(FATAL_ERROR "ikeda --decay-out wrote nothing")
+endif()
+run(analyze_ikeda_decay analyze decay ${WORK}/ikeda_decay.csv --time-column t_s --roll-column roll_deg --roll-unit deg)
+if(NOT OUT MATCHES "period \\(mean, damped\\) +1\\.59[5-9]")
+  message(FATAL_ERROR "the predicted decay's period is not 1.597 s:\n${OUT}")
+endif()

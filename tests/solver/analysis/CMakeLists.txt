@@ -7,6 +7,7 @@ ssfsrvm_add_gtest(test_solver_analysis
     test_ensemble.cpp
     test_harmonic.cpp
     test_pmm.cpp
+    test_roll_model.cpp
   LIBS ssfsrvm_solver
   LABELS analysis)
 target_include_directories(test_solver_analysis PRIVATE ${CMAKE_SOURCE_DIR}/tests)
