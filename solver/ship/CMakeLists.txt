@@ -1,1 +1,3 @@
-target_sources(ssfsrvm_solver PRIVATE equation_of_motion.cpp planes.cpp)
+target_sources(ssfsrvm_solver PRIVATE equation_of_motion.cpp planes.cpp ship_run.cpp quasi_static_station.cpp
+  # The ship case (solver/cases/ship_case.*) lives with the cases but builds with the ship layer.
+  ${CMAKE_CURRENT_SOURCE_DIR}/../cases/ship_case.cpp)

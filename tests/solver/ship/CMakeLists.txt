@@ -1,1 +1,1 @@
-ssfsrvm_add_gtest(test_solver_ship SOURCES test_equation_of_motion.cpp test_planes.cpp LIBS ssfsrvm_solver)
+ssfsrvm_add_gtest(test_solver_ship SOURCES test_equation_of_motion.cpp test_planes.cpp test_ship_run.cpp LIBS ssfsrvm_solver)

@@ -1,0 +1,405 @@
+#include "solver/cases/ship_case.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fmt/format.h>
+#include <fmt/os.h>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "solver/analysis/decay.hpp"
+#include "solver/cases/hull_report.hpp"
+#include "solver/common/error.hpp"
+#include "solver/geometry/default_hull.hpp"
+#include "solver/geometry/mesh_io.hpp"
+#include "solver/ship/quasi_static_station.hpp"
+#include "solver/ship/ship_run.hpp"
+
+namespace ssfsrvm::cases {
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+}
+
+void declareShipCase(ParamTable& t, ShipCase& c) {
+  t.add("case.name", &c.name, "Name of the run (reports)");
+  t.add("data.dir", &c.data_dir,
+        "Directory that relative hull paths are resolved against when they do not exist relative to the working "
+        "directory; empty: $SSFSRVM_DATA_DIR, else ../shared/data");
+  declareHullSource(t, c.hull);
+  declareCondition(t, c.condition);
+  t.add("condition.kxx", &c.kxx, "Roll radius of gyration about G; default 0.40 times the waterline beam", "m")
+      .range(0.0, std::nullopt);
+  t.add("condition.kyy", &c.kyy, "Pitch radius of gyration about G; default 0.25 times the waterline length", "m")
+      .range(0.0, std::nullopt);
+  t.add("bilge_keel.x_start", &c.bilge_keel.x_start, "Aft end of a pair of bilge keels (hull frame); unset: none", "m");
+  t.add("bilge_keel.x_end", &c.bilge_keel.x_end, "Forward end of the bilge keels (hull frame)", "m");
+  t.add("bilge_keel.span", &c.bilge_keel.span, "Height of the keel plate normal to the hull", "m").range(0.0, std::nullopt);
+  t.add("bilge_keel.thickness", &c.bilge_keel.thickness, "Plate thickness", "m").range(0.0, std::nullopt);
+  t.add("bilge_keel.girth", &c.bilge_keel.girth,
+        "Root position as a fraction of the half girth (0 keel centreline .. 1 waterline); unset: the turn of the bilge")
+      .range(0.0, 1.0);
+  declareStations(t, c.stations);
+  t.add("stations.margin_ahead", &c.margin_ahead, "With speed: planes are born this far ahead of the bow (of the length)")
+      .range(0.0, 2.0);
+  t.add("stations.margin_behind", &c.margin_behind,
+        "With speed: planes are retired this far behind the stern (of the length), keeping their wake until then")
+      .range(0.0, 10.0);
+  t.add("motion.speed", &c.speed, "Forward speed U (the hull passes through earth-fixed planes)", "m/s").range(0.0, 100.0);
+  t.add("motion.sway", &c.free_sway, "Sway free (false: held at its initial value)");
+  t.add("motion.heave", &c.free_heave, "Heave free");
+  t.add("motion.roll", &c.free_roll, "Roll free");
+  t.add("motion.pitch", &c.free_pitch, "Pitch free");
+  t.add("fluid.depth", &c.depth, "Water depth; 0: deep water", "m").range(0.0, 1e4);
+  t.add("fluid.nu", &c.nu, "Kinematic viscosity", "m^2/s").range(0.0, 1.0);
+  t.add("fluid.g", &c.g, "Gravity", "m/s^2").range(0.1, 100.0);
+  t.add("initial.heel", &c.heel_deg, "Release heel, positive starboard down", "deg").range(-60.0, 60.0);
+  t.add("initial.heave", &c.heave, "Release heave above the calm equilibrium", "m");
+  t.add("initial.pitch", &c.pitch_deg, "Release pitch, positive bow down", "deg").range(-30.0, 30.0);
+  t.add("initial.roll_rate", &c.roll_rate_deg, "Release roll rate", "deg/s");
+  t.add("initial.equilibrate", &c.equilibrate,
+        "Start from the strip model's own calm equilibrium in heave and pitch (removes the strip-quadrature transient)");
+  t.add("numerics.station_model", &c.station_model,
+        "Flow in each station: quasi-static (hydrostatics + infinite-frequency added mass, no damping) or flow "
+        "(free-surface potential / random-vortex station)")
+      .oneOf({"quasi-static", "flow"});
+  t.add("numerics.dt", &c.dt, "Time step", "s").range(1e-6, 10.0);
+  t.add("numerics.t_end", &c.t_end, "End time", "s").range(0.0, 1e6);
+  t.add("numerics.core", &c.core, "Vortex blob core radius; 0: the station's default", "m").range(0.0, 10.0);
+  t.add("numerics.seed", &c.seed, "Seed of the random walk (station i uses seed + plane id)").range(0, 2147483647);
+  t.add("numerics.viscous", &c.viscous, "Viscous flow (random vortex method); false: inviscid potential flow");
+  t.add("numerics.added_mass", &c.added_mass, "Quasi-static stations: include the infinite-frequency added mass");
+  t.add("numerics.body_panels", &c.body_panels, "Panels on the wetted body of each station").range(8, 4000);
+  t.add("numerics.threads", &c.threads, "Threads over stations; 0: OpenMP's default").range(0, 1024);
+  t.add("output.trace_every", &c.trace_every, "Write a trace line every N steps").range(1, 1000000);
+}
+
+void recordParameters(const ParamTable& table, ShipCase& c) {
+  c.parameters.clear();
+  for (const auto& p : table.params()) c.parameters.push_back({p.key, p.valueText(), p.origin});
+}
+
+std::filesystem::path resolveHullPath(const ShipCase& c) {
+  const std::filesystem::path p(c.hull.hull);
+  if (p.is_absolute() || std::filesystem::exists(p)) return p;
+  std::filesystem::path base = c.data_dir;
+  if (base.empty()) {
+    const char* env = std::getenv("SSFSRVM_DATA_DIR");
+    base = env && *env ? std::filesystem::path(env) : std::filesystem::path("../shared/data");
+  }
+  return base / p;
+}
+
+namespace {
+
+struct Resolved {
+  geometry::LoadedHull loaded;
+  std::vector<geometry::BilgeKeelSpec> keels;
+  HullCondition condition;
+  std::string hull_path;
+};
+
+Resolved resolve(const ShipCase& c) {
+  Resolved r;
+  double design_draft = 0;
+  if (c.hull.hull.empty()) {
+    geometry::DefaultHull def = geometry::makeDefaultHull();
+    design_draft = def.design_draft;
+    r.loaded = geometry::importMesh(std::move(def.mesh), {});
+    r.loaded.mesh.name = "default frigate-like hull";
+    if (!c.hull.no_bilge_keels) r.keels = def.keels;
+    r.condition.draft = def.design_draft;
+    r.condition.kg = def.kg;
+    r.hull_path = "(embedded default hull)";
+  } else {
+    geometry::ImportOptions io;
+    io.scale = geometry::unitScale(c.hull.unit) * c.hull.scale;
+    io.forward = c.hull.forward;
+    io.up = c.hull.up;
+    if (!c.hull.offset.empty() && c.hull.offset.size() != 3)
+      throw InputError("hull.offset", fmt::format("needs three values x,y,z, got {}", c.hull.offset.size()));
+    if (c.hull.offset.size() == 3) io.offset = geometry::Vec3(c.hull.offset[0], c.hull.offset[1], c.hull.offset[2]);
+    io.mirror = c.hull.mirror == "yes" ? geometry::Mirror::Always
+                : c.hull.mirror == "no" ? geometry::Mirror::Never
+                                        : geometry::Mirror::Auto;
+    const auto path = resolveHullPath(c);
+    if (!std::filesystem::exists(path))
+      throw InputError("hull.file", fmt::format("'{}' not found (looked for {}; set data.dir or SSFSRVM_DATA_DIR)",
+                                                c.hull.hull, path.string()));
+    r.loaded = geometry::loadHull(path, io);
+    r.hull_path = path.string();
+  }
+  const ConditionInput& ci = c.condition;
+  if (ci.draft && ci.mass) throw InputError("condition.draft/condition.mass", "give the draft or the mass, not both");
+  if (ci.draft) r.condition.draft = ci.draft;
+  if (ci.mass) r.condition.mass = ci.mass, r.condition.draft.reset();
+  if (ci.kg) r.condition.kg = ci.kg;
+  r.condition.lcg = ci.lcg;
+  r.condition.tcg = ci.tcg;
+  if (ci.heel_deg != 0)
+    throw InputError("condition.heel", "a run starts from the upright calm pose; give the release heel as initial.heel");
+  r.condition.trim = ci.trim_deg * kDeg;
+  r.condition.x_ref = ci.x_ref;
+  r.condition.rho = ci.rho;
+  if (!r.condition.kg) throw InputError("condition.kg", "a run needs the height of the centre of gravity");
+  if (r.condition.draft) design_draft = *r.condition.draft;
+  if (c.bilge_keel.x_start || c.bilge_keel.x_end) {
+    if (!c.bilge_keel.x_start || !c.bilge_keel.x_end)
+      throw InputError("bilge_keel", "give both bilge_keel.x_start and bilge_keel.x_end");
+    geometry::BilgeKeelSpec k;
+    k.x_start = *c.bilge_keel.x_start;
+    k.x_end = *c.bilge_keel.x_end;
+    k.span = c.bilge_keel.span;
+    k.thickness = c.bilge_keel.thickness;
+    k.girth_fraction = c.bilge_keel.girth;
+    if (design_draft <= 0 && r.condition.mass) {
+      // The girth is measured to the waterline: take the upright draft for the mass.
+      const geometry::HydrostaticModel model(r.loaded.mesh);
+      geometry::FloatingPosition up;
+      const geometry::Box3 b = r.loaded.mesh.bounds();
+      up.x_ref = ci.x_ref.value_or(0.5 * (b.lo.x() + b.hi.x()));
+      up.draft = b.lo.z() + 0.5 * (b.hi.z() - b.lo.z());
+      design_draft = geometry::draftForVolume(model, *r.condition.mass / ci.rho, up);
+    }
+    k.design_draft = design_draft;
+    r.keels.push_back(k);
+  }
+  return r;
+}
+
+std::string duration(double s) {
+  if (!(s >= 0) || !std::isfinite(s)) return "?";
+  const long n = std::lround(s);
+  return n >= 3600 ? fmt::format("{}h{:02}m", n / 3600, (n / 60) % 60) : fmt::format("{}m{:02}s", n / 60, n % 60);
+}
+
+class ShipRun : public Simulation<RunSnapshot> {
+public:
+  ShipRun(const ShipCase& c, const std::filesystem::path& out) : case_(c), out_(out) {
+    start_ = std::chrono::steady_clock::now();
+    if (case_.parameters.empty()) {  // called without a table: list the values with their declared defaults
+      ShipCase copy = c;
+      ParamTable t;
+      declareShipCase(t, copy);
+      recordParameters(t, case_);
+      for (auto& p : case_.parameters) p.origin = "api";
+    }
+    Resolved r = resolve(case_);
+    hull_path_ = r.hull_path;
+    for (const auto& w : r.loaded.report.warnings) warnings_.push_back(w);
+
+    HullReportOptions ho;
+    ho.condition = r.condition;
+    ho.stations = 0;
+    report_ = makeHullReport(r.loaded.mesh, r.loaded.report, r.keels, ho);
+    const auto& h = report_.hydrostatics;
+    const double lcg = r.condition.lcg.value_or(h.centre_of_buoyancy.x());
+    const geometry::Vec3 g_hull(lcg, r.condition.tcg, *r.condition.kg);
+    mass_ = r.condition.mass.value_or(ci().rho * h.volume);
+    gm_ = h.gm(*r.condition.kg);
+    const double kxx = case_.kxx.value_or(0.40 * h.waterline_beam);
+    const double kyy = case_.kyy.value_or(0.25 * h.waterline_length);
+
+    ship::ShipModel m;
+    m.hull = r.loaded.mesh;
+    m.keels = report_.keels;
+    m.calm = report_.position;
+    // O^ = G: the roll and pitch axes pass through the centre of gravity (the paper's O^ -> G vector
+    // is then zero in the calm pose, and the roll moment about O^ is the righting moment).
+    m.centre = g_hull;
+    m.gravity_centre = g_hull;
+    m.mass = mass_;
+    m.roll_inertia = mass_ * kxx * kxx;
+    m.pitch_inertia = mass_ * kyy * kyy;
+    kxx_ = kxx, kyy_ = kyy;
+
+    ship::DriverSpec ds;
+    ds.speed = case_.speed;
+    ds.stations = case_.stations.count;
+    ds.spacing = case_.stations.spacing == "cosine" ? geometry::Spacing::Cosine : geometry::Spacing::Uniform;
+    ds.margin_ahead = case_.margin_ahead * h.waterline_length;
+    ds.margin_behind = case_.margin_behind * h.waterline_length;
+    ds.dt = case_.dt;
+    ds.gravity = case_.g;
+    ds.free = {case_.free_sway, case_.free_heave, case_.free_roll, case_.free_pitch};
+    if (case_.equilibrate) {
+      const Eigen::Vector2d eq = ship::stripEquilibrium(m, ds, ci().rho);
+      equilibrium_ = eq;
+    }
+    ds.initial_position = Eigen::Vector4d(0, case_.heave + equilibrium_(0), case_.heel_deg * kDeg,
+                                          case_.pitch_deg * kDeg + equilibrium_(1));
+    ds.initial_velocity = Eigen::Vector4d(0, 0, case_.roll_rate_deg * kDeg, 0);
+#ifdef _OPENMP
+    if (case_.threads > 0) omp_set_num_threads(case_.threads);
+#endif
+    driver_ = std::make_unique<ship::ShipDriver>(std::move(m), ds, factory());
+    steps_total_ = static_cast<long>(std::ceil(case_.t_end / case_.dt - 1e-9));
+
+    if (!out_.empty()) {
+      std::filesystem::create_directories(out_);
+      csv_.open(out_ / "traces.csv");
+      if (!csv_) throw InputError((out_ / "traces.csv").string(), "cannot write");
+      csv_ << "t,sway,heave,roll,pitch,sway_rate,heave_rate,roll_rate,pitch_rate,F_sway,F_heave,M_roll,M_pitch,roll_deg\n";
+    }
+    record();
+  }
+
+  ~ShipRun() override {
+    try {
+      if (!summary_written_) writeSummary(finished() ? "finished" : "stopped");
+    } catch (...) {  // a destructor must not throw; the trace is already on disk
+    }
+  }
+
+  void step() override {
+    try {
+      driver_->step();
+    } catch (const std::exception& e) {
+      error_ = e.what();
+      writeSummary("failed");
+      throw;
+    }
+    if (driver_->steps() % case_.trace_every == 0 || finished()) record();
+    if (finished()) writeSummary("finished");
+  }
+
+  bool finished() const override { return driver_->steps() >= steps_total_; }
+
+  RunSnapshot snapshot() const override {
+    RunSnapshot s;
+    s.case_name = case_.name;
+    s.t = driver_->time();
+    s.t_end = case_.t_end;
+    s.step = driver_->steps();
+    s.steps = steps_total_;
+    const double wall = wallTime();
+    s.steps_per_second = wall > 0 ? static_cast<double>(s.step) / wall : 0;
+    s.eta_seconds = s.steps_per_second > 0 ? static_cast<double>(s.steps - s.step) / s.steps_per_second : -1;
+    s.status = fmt::format("{}: t = {:.2f} / {:.2f} s, step {}/{}, {:.1f} steps/s, roll {:+.2f} deg, ETA {}", case_.name,
+                           s.t, s.t_end, s.step, s.steps, s.steps_per_second,
+                           driver_->state().position(ship::Roll) / kDeg, duration(s.eta_seconds));
+    s.trace = trace_.share();
+    s.stations = driver_->views();
+    s.hull_length = report_.hydrostatics.waterline_length;
+    s.hull_beam = report_.hydrostatics.waterline_beam;
+    s.draft = report_.position.draft;
+    return s;
+  }
+
+private:
+  const ConditionInput& ci() const { return case_.condition; }
+  double wallTime() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+  ship::StationFactory factory() const {
+    if (case_.station_model == "flow")
+      throw InputError("numerics.station_model",
+                       "the free-surface flow station is not in this build yet; use quasi-static");
+    ship::QuasiStaticSpec q;
+    q.rho = ci().rho;
+    q.g = case_.g;
+    q.added_mass = case_.added_mass;
+    q.depth = case_.depth;
+    q.body_panels = case_.body_panels;
+    return [q](long id) { return std::make_unique<ship::QuasiStaticStation>(id, q); };
+  }
+
+  void record() {
+    TraceSample s;
+    s.t = driver_->time();
+    s.position = driver_->state().position;
+    s.velocity = driver_->state().velocity;
+    s.load = driver_->fluidLoads();
+    trace_.push(s);
+    if (csv_.is_open()) {
+      csv_ << fmt::format("{:.10g}", s.t);
+      for (int k = 0; k < 4; ++k) csv_ << fmt::format(",{:.10g}", s.position(k));
+      for (int k = 0; k < 4; ++k) csv_ << fmt::format(",{:.10g}", s.velocity(k));
+      for (int k = 0; k < 4; ++k) csv_ << fmt::format(",{:.10g}", s.load(k));
+      csv_ << fmt::format(",{:.10g}\n", s.position(ship::Roll) / kDeg);
+      csv_.flush();  // a killed run keeps every line it computed
+    }
+  }
+
+  void writeSummary(const std::string& status) {
+    summary_written_ = true;
+    if (out_.empty()) return;
+    using nlohmann::json;
+    const auto& h = report_.hydrostatics;
+    json j;
+    j["case"] = case_.name;
+    j["status"] = status;
+    if (!error_.empty()) j["error"] = error_;
+    j["t_s"] = driver_->time();
+    j["steps"] = driver_->steps();
+    j["wall_time_s"] = wallTime();
+    j["hull"] = {{"source", hull_path_},
+                 {"name", report_.hull_name},
+                 {"warnings", warnings_},
+                 {"waterline_length_m", h.waterline_length},
+                 {"waterline_beam_m", h.waterline_beam},
+                 {"draft_m", report_.position.draft},
+                 {"trim_deg", report_.position.trim / kDeg},
+                 {"volume_m3", h.volume},
+                 {"mass_kg", mass_},
+                 {"gm_m", gm_},
+                 {"kxx_m", kxx_},
+                 {"kyy_m", kyy_},
+                 {"bilge_keels", report_.keels.size()}};
+    j["strip_equilibrium"] = {{"heave_m", equilibrium_(0)}, {"pitch_deg", equilibrium_(1) / kDeg}};
+    j["station_model"] = case_.station_model == "quasi-static"
+                             ? "quasi-static: hydrostatic pressure on the displaced section plus infinite-frequency added "
+                               "mass; no wave radiation, no viscosity, hence no damping"
+                             : case_.station_model;
+    j["stations_active"] = driver_->stations().size();
+    json params = json::array();
+    for (const auto& p : case_.parameters) params.push_back({{"key", p.key}, {"value", p.value}, {"origin", p.origin}});
+    j["parameters"] = params;
+    // Roll-decay analysis of the computed trace, as for a measured one.
+    analysis::DecayRecord rec;
+    rec.source = "traces.csv";
+    for (std::size_t i = 0; i < trace_.size(); ++i) rec.t.push_back(trace_[i].t), rec.phi.push_back(trace_[i].position(ship::Roll));
+    try {
+      analysis::ShipParticulars sp;
+      sp.volume = h.volume;
+      sp.gm = gm_;
+      sp.beam = h.waterline_beam;
+      sp.rho = ci().rho;
+      sp.g = case_.g;
+      j["decay"] = analysis::decayJson(analysis::analyseDecay(rec, {}, sp));
+    } catch (const std::exception& e) {
+      j["decay"] = {{"error", e.what()}};
+    }
+    std::ofstream f(out_ / "summary.json");
+    f << j.dump(2) << "\n";
+  }
+
+  ShipCase case_;
+  std::filesystem::path out_;
+  std::chrono::steady_clock::time_point start_;
+  HullReport report_;
+  std::string hull_path_, error_;
+  std::vector<std::string> warnings_;
+  double mass_ = 0, gm_ = 0, kxx_ = 0, kyy_ = 0;
+  Eigen::Vector2d equilibrium_ = Eigen::Vector2d::Zero();
+  std::unique_ptr<ship::ShipDriver> driver_;
+  long steps_total_ = 0;
+  TraceLog trace_;
+  std::ofstream csv_;
+  bool summary_written_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Simulation<RunSnapshot>> makeShipRun(const ShipCase& c, const std::filesystem::path& out_dir) {
+  return std::make_unique<ShipRun>(c, out_dir);
+}
+
+}  // namespace ssfsrvm::cases

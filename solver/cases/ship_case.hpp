@@ -1,0 +1,77 @@
+#pragma once
+// A ship run as a case: every parameter a run needs, declared once (case file, --set, GUI panel),
+// and the run itself as a Simulation<RunSnapshot> that the worker-thread Runner steps, so the
+// command line and the GUI run the same code.
+//
+// Case-file sections: [hull] [condition] [fluid] [bilge_keel] [stations] [motion] [initial]
+// [numerics] [output] [data]; `ssfsrvm case-template` / ParamTable::toToml list every key.
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "solver/cases/hull_input.hpp"
+#include "solver/cases/params.hpp"
+#include "solver/cases/run_snapshot.hpp"
+#include "solver/cases/runner.hpp"
+
+namespace ssfsrvm::cases {
+
+struct BilgeKeelInput {  // one pair of keels (both sides), the [bilge_keel] table
+  std::optional<double> x_start, x_end;  // m, hull frame; both unset: no keel from the case file
+  double span = 0, thickness = 0;        // m
+  std::optional<double> girth;           // fraction of the half girth (0 keel .. 1 waterline); unset: bilge turn
+};
+
+struct ShipCase {
+  std::string name = "ship run";
+  std::string data_dir;  // base of relative hull paths; empty: $SSFSRVM_DATA_DIR, else ../shared/data
+  HullSource hull;
+  ConditionInput condition;
+  std::optional<double> kxx, kyy;  // m, roll and pitch radii of gyration about G (default 0.40 B, 0.25 L)
+  BilgeKeelInput bilge_keel;
+  StationInput stations;
+  double margin_ahead = 0.05, margin_behind = 0.25;  // of the length: plane birth / retirement (speed > 0)
+  // Motion
+  double speed = 0;  // m/s
+  bool free_sway = true, free_heave = true, free_roll = true, free_pitch = true;
+  // Fluid (rho is condition.rho, key fluid.rho)
+  double depth = 0;  // m, water depth; 0: deep
+  double nu = 1.0e-6, g = 9.81;
+  // Initial condition, from the calm equilibrium
+  double heel_deg = 5.0, heave = 0, pitch_deg = 0, roll_rate_deg = 0;
+  bool equilibrate = true;  // release from the strip model's own calm equilibrium (heave, pitch)
+  // Numerics
+  std::string station_model = "quasi-static";  // quasi-static | flow
+  double dt = 0.005, t_end = 10.0;  // s
+  double core = 0;                  // m, blob core radius (0: the station's default)
+  int seed = 1;
+  bool viscous = true;
+  bool added_mass = true;  // quasi-static stations: infinite-frequency added mass of the calm section
+  int body_panels = 120;
+  int threads = 0;         // 0: OpenMP's default
+  // Output
+  int trace_every = 1;     // write a trace line every N steps
+
+  // Parameters as read: key, value, origin (filled by recordParameters; reported in summary.json).
+  struct Setting {
+    std::string key, value, origin;
+  };
+  std::vector<Setting> parameters;
+};
+
+void declareShipCase(ParamTable& table, ShipCase& c);
+// Copies the table's values and their origins into c.parameters.
+void recordParameters(const ParamTable& table, ShipCase& c);
+
+// The path of the hull mesh: absolute, relative to the working directory when it exists there,
+// else relative to the data directory.
+std::filesystem::path resolveHullPath(const ShipCase& c);
+
+// The run: out_dir empty writes nothing; otherwise out_dir/traces.csv (flushed every line) and
+// out_dir/summary.json (at the end, or when the run is destroyed before it: status "stopped").
+// Throws InputError for a case that cannot run.
+std::unique_ptr<Simulation<RunSnapshot>> makeShipRun(const ShipCase& c, const std::filesystem::path& out_dir);
+
+}  // namespace ssfsrvm::cases

@@ -1,0 +1,305 @@
+#include "solver/ship/ship_run.hpp"
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "solver/common/error.hpp"
+#include "solver/geometry/slicing.hpp"
+#include "solver/section/loads.hpp"
+#include "solver/section/shapes2d.hpp"
+
+namespace ssfsrvm::ship {
+
+using geometry::Contour;
+using geometry::Vec3;
+
+namespace {
+
+section::Kinematics kinematicsAt(const Eigen::Vector4d& q, const Eigen::Vector4d& v, double lever) {
+  section::Kinematics k;
+  k.x = stationMotion(q, lever);
+  k.v = stationMotion(v, lever);
+  return k;
+}
+
+struct Calm {
+  geometry::TriMesh mesh;  // earth frame
+  Vec3 centre;             // O^, earth frame
+  double lo = 0, hi = 0;   // translating x extent of the hull
+  double wl_lo = 0, wl_hi = 0;  // translating x extent of the calm waterline (zero-speed strips)
+};
+
+Calm calmOf(const ShipModel& m) {
+  if (std::abs(m.calm.heel) > 1e-12)
+    throw InputError("condition.heel", "a run starts from the upright calm pose; give the release heel as initial.heel");
+  Calm c;
+  c.mesh = geometry::toEarth(m.hull, m.calm);
+  c.centre = m.calm.toEarth(m.centre);
+  const geometry::Box3 box = c.mesh.bounds();
+  c.lo = box.lo.x() - c.centre.x();
+  c.hi = box.hi.x() - c.centre.x();
+  // Waterline extent: where the calm mesh crosses z = 0 (edges of triangles straddling it).
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& tri : c.mesh.triangles)
+    for (int e = 0; e < 3; ++e) {
+      const Vec3& a = c.mesh.vertices[tri[e]];
+      const Vec3& b = c.mesh.vertices[tri[(e + 1) % 3]];
+      if ((a.z() <= 0) == (b.z() <= 0)) continue;
+      const double x = a.x() + (b.x() - a.x()) * (0 - a.z()) / (b.z() - a.z());
+      lo = std::min(lo, x), hi = std::max(hi, x);
+    }
+  // A hull whose keel plane is flat at z = 0 has no crossing: fall back to the hull's extent.
+  if (!(hi > lo)) lo = box.lo.x(), hi = box.hi.x();
+  // Include what lies wholly under water beyond the waterline ends (a bulb, a submerged transom).
+  double wet_lo = lo, wet_hi = hi;
+  for (const auto& v : c.mesh.vertices)
+    if (v.z() < 0) wet_lo = std::min(wet_lo, v.x()), wet_hi = std::max(wet_hi, v.x());
+  c.wl_lo = wet_lo - c.centre.x();
+  c.wl_hi = wet_hi - c.centre.x();
+  return c;
+}
+
+// Calm-pose sections with keels, without loops lying wholly above the surface.
+std::vector<Contour> cut(const geometry::MeshSlicer& slicer, const ShipModel& m, double x_earth) {
+  geometry::Station st;
+  st.x = x_earth;
+  st.loops = slicer.at(x_earth);
+  geometry::addBilgeKeels(st, m.keels, m.calm);
+  std::vector<Contour> out;
+  for (auto& loop : st.loops) {
+    double zmin = INFINITY;
+    for (const auto& p : loop.points) zmin = std::min(zmin, p.y());
+    if (zmin < 0 && loop.closed && loop.points.size() >= 3) out.push_back(std::move(loop));
+  }
+  return out;
+}
+
+// Sections equal to round-off (a prismatic hull cut at another x): the station keeps its geometry.
+bool sameSections(const std::vector<Contour>& a, const std::vector<Contour>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].points.size() != b[i].points.size()) return false;
+    for (std::size_t k = 0; k < a[i].points.size(); ++k)
+      if ((a[i].points[k] - b[i].points[k]).lpNorm<Eigen::Infinity>() > 1e-12) return false;
+  }
+  return true;
+}
+
+void checkSpec(const DriverSpec& s) {
+  if (!(s.dt > 0) || !std::isfinite(s.dt)) throw InputError("numerics.dt", fmt::format("must be positive, got {} s", s.dt));
+  if (s.stations < 1) throw InputError("stations.count", "needs at least one station");
+  if (s.speed < 0 || !std::isfinite(s.speed)) throw InputError("motion.speed", "must not be negative");
+}
+
+}  // namespace
+
+ShipDriver::ShipDriver(ShipModel model, DriverSpec spec, StationFactory factory)
+    : model_(std::move(model)), spec_(spec), factory_(std::move(factory)) {
+  checkSpec(spec_);
+  if (!(model_.mass > 0)) throw InputError("condition.mass", "the ship needs a positive mass");
+  Calm c = calmOf(model_);
+  calm_mesh_ = std::move(c.mesh);
+  slicer_ = std::make_unique<geometry::MeshSlicer>(calm_mesh_);
+  centre_earth_ = c.centre;
+  hull_lo_ = c.lo;
+  hull_hi_ = c.hi;
+
+  body_.mass = model_.mass;
+  body_.roll_inertia = model_.roll_inertia;
+  body_.pitch_inertia = model_.pitch_inertia;
+  body_.gravity = spec_.gravity;
+  body_.g = model_.calm.rotation() * (model_.gravity_centre - model_.centre);
+  state_.position = spec_.initial_position;
+  state_.velocity = spec_.initial_velocity;
+
+  if (spec_.speed > 0) {
+    PlaneSpec ps;
+    ps.spacing = (c.wl_hi - c.wl_lo) / spec_.stations;
+    ps.margin_ahead = spec_.margin_ahead;
+    ps.margin_behind = spec_.margin_behind;
+    track_ = std::make_unique<TrackPlanes>(ps, hull_lo_, hull_hi_, spec_.speed);
+  } else {
+    const geometry::StationLayout lay = geometry::layStations(spec_.stations, c.wl_lo, c.wl_hi, spec_.spacing);
+    for (std::size_t i = 0; i < lay.x.size(); ++i) {
+      ActiveStation s;
+      s.id = static_cast<long>(i);
+      s.x = lay.x[i];
+      s.width = lay.width[i];
+      stations_.push_back(std::move(s));
+    }
+  }
+  syncPlanes();
+  evaluate(state_.position, state_.velocity);
+}
+
+std::vector<Contour> ShipDriver::cutAt(double x) const { return cut(*slicer_, model_, x + centre_earth_.x()); }
+
+void ShipDriver::syncPlanes() {
+  const section::cplx ref(centre_earth_.y(), centre_earth_.z());
+  if (track_) {
+    const auto change = track_->advance(t_);
+    std::vector<ActiveStation> next;
+    std::size_t old = 0;
+    for (const auto& p : track_->active()) {
+      while (old < stations_.size() && stations_[old].id < p.id) ++old;  // retired
+      if (old < stations_.size() && stations_[old].id == p.id) {
+        next.push_back(std::move(stations_[old++]));
+      } else {
+        ActiveStation s;
+        s.id = p.id;
+        next.push_back(std::move(s));
+      }
+      next.back().x = p.x;
+      next.back().width = p.width;
+    }
+    stations_ = std::move(next);
+    (void)change;
+  }
+  for (auto& s : stations_) {
+    if (!track_ && s.model) continue;  // zero speed: the planes and their sections stay
+    std::vector<Contour> sec = cutAt(s.x);
+    const bool changed = !s.model || !sameSections(sec, s.section);
+    if (!s.model) s.model = factory_(s.id);
+    if (changed) {
+      s.section = std::move(sec);
+      s.model->setSection(s.section, ref);
+    }
+  }
+}
+
+void ShipDriver::evaluate(const Eigen::Vector4d& q, const Eigen::Vector4d& v) {
+  const long n = static_cast<long>(stations_.size());
+  // Stations are independent: parallel, each with its own state (thread-count independent).
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long i = 0; i < n; ++i) {
+    auto& s = stations_[static_cast<std::size_t>(i)];
+    s.loads = s.model->loads(t_, kinematicsAt(q, v, s.x));
+  }
+  std::vector<StationLoads> sl;
+  sl.reserve(stations_.size());
+  for (const auto& s : stations_) sl.push_back({s.x, s.width, s.loads.added_mass, s.loads.rest});
+  MotionState ms{q, v};
+  RigidBody body = body_;
+  body.g = centreToG();
+  const EquationOfMotion e = assemble(body, ms, sl);
+  // Free DOFs only: held ones have zero acceleration.
+  std::vector<int> fr;
+  for (int k = 0; k < 4; ++k)
+    if (spec_.free[static_cast<std::size_t>(k)]) fr.push_back(k);
+  acc_.setZero();
+  if (!fr.empty()) {
+    const int m = static_cast<int>(fr.size());
+    Eigen::MatrixXd a(m, m);
+    Eigen::VectorXd b(m);
+    for (int i = 0; i < m; ++i) {
+      b(i) = e.rhs(fr[i]);
+      for (int j = 0; j < m; ++j) a(i, j) = e.matrix(fr[i], fr[j]);
+    }
+    const Eigen::VectorXd x = a.partialPivLu().solve(b);
+    for (int i = 0; i < m; ++i) acc_(fr[i]) = x(i);
+  }
+  if (!acc_.allFinite())
+    throw std::runtime_error(fmt::format("non-finite body acceleration at t = {} s (step {})", t_, steps_));
+  load_ = e.hydrodynamic_rest - e.hydrodynamic_mass * acc_;
+}
+
+Eigen::Vector3d ShipDriver::centreToG() const {
+  const Eigen::Matrix3d r = (Eigen::AngleAxisd(state_.position(Pitch), Vec3::UnitY()) *
+                             Eigen::AngleAxisd(state_.position(Roll), Vec3::UnitX()))
+                                .toRotationMatrix();
+  return r * body_.g;
+}
+
+void ShipDriver::step() {
+  const double dt = spec_.dt;
+  const Eigen::Vector4d q0 = state_.position, v0 = state_.velocity, a0 = acc_;
+  Eigen::Vector4d q1 = q0 + dt * v0 + 0.5 * dt * dt * a0;
+  Eigen::Vector4d vp = v0 + dt * a0;
+  for (int k = 0; k < 4; ++k)
+    if (!spec_.free[static_cast<std::size_t>(k)]) q1(k) = q0(k), vp(k) = v0(k);
+  const long n = static_cast<long>(stations_.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long i = 0; i < n; ++i) {
+    auto& s = stations_[static_cast<std::size_t>(i)];
+    section::StepMotion m;
+    m.start = kinematicsAt(q0, v0, s.x);
+    m.end = kinematicsAt(q1, vp, s.x);
+    m.dt = dt;
+    s.model->advance(t_, dt, m);
+  }
+  t_ += dt;
+  ++steps_;
+  syncPlanes();
+  state_.position = q1;
+  state_.velocity = vp;  // the rotation used for G in evaluate()
+  evaluate(q1, vp);
+  state_.velocity = v0 + 0.5 * dt * (a0 + acc_);
+}
+
+std::vector<section::StationView> ShipDriver::views() const {
+  std::vector<section::StationView> out;
+  for (auto it = stations_.rbegin(); it != stations_.rend(); ++it) {  // fore to aft
+    section::StationView v = it->model->view();
+    v.id = it->id;
+    v.x = it->x;
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+Eigen::Vector2d stripEquilibrium(const ShipModel& model, const DriverSpec& spec, double rho, int iterations) {
+  // The driver's own sections (same layout, same cut) with hydrostatic stations, all DOFs held.
+  DriverSpec s = spec;
+  s.free = {false, false, false, false};
+  const double g = spec.gravity;
+  auto loadsAt = [&](double heave, double pitch) {
+    s.initial_position = Eigen::Vector4d(0, heave, 0, pitch);
+    s.initial_velocity.setZero();
+    ShipDriver d(model, s, [&](long) -> std::unique_ptr<section::StationModel> {
+      struct Hydro : section::StationModel {
+        std::vector<section::Contour> loops;
+        section::cplx ref = 0;
+        double rho = 0, g = 0;
+        void setSection(const std::vector<section::Contour>& l, section::cplx r) override { loops = l, ref = r; }
+        section::SectionLoads loads(double, const section::Kinematics& k) override {
+          section::SectionLoads out;
+          const section::Vec2 c(ref.real(), ref.imag());
+          for (const auto& loop : loops)
+            out.rest += section::hydrostaticLoads(section::moved(loop, c, k.x(2), k.x(0), k.x(1)),
+                                                  ref + section::cplx(k.x(0), k.x(1)), rho, g);
+          return out;
+        }
+        void advance(double, double, const section::StepMotion&) override {}
+        section::StationView view() const override { return {}; }
+      };
+      auto h = std::make_unique<Hydro>();
+      h->rho = rho, h->g = g;
+      return h;
+    });
+    // Residual: heave force minus weight, pitch moment minus the weight's moment about O^.
+    const Eigen::Vector3d og = d.centreToG();
+    return Eigen::Vector2d(d.fluidLoads()(Heave) - model.mass * g, d.fluidLoads()(Pitch) + model.mass * g * og.x());
+  };
+  Eigen::Vector2d x(0, 0);
+  const bool pitch_free = spec.free[Pitch];
+  const double dz = 1e-4 * std::max(1e-3, std::abs(model.calm.draft)), dp = 1e-5;
+  for (int it = 0; it < iterations; ++it) {
+    const Eigen::Vector2d r = loadsAt(x(0), x(1));
+    Eigen::Matrix2d j;
+    j.col(0) = (loadsAt(x(0) + dz, x(1)) - r) / dz;
+    j.col(1) = (loadsAt(x(0), x(1) + dp) - r) / dp;
+    Eigen::Vector2d dx;
+    if (pitch_free) {
+      dx = -j.partialPivLu().solve(r);
+    } else {
+      dx = Eigen::Vector2d(-r(0) / j(0, 0), 0);
+    }
+    x += dx;
+    if (std::abs(dx(0)) < 1e-9 * std::max(1e-3, std::abs(model.calm.draft)) && std::abs(dx(1)) < 1e-10) break;
+  }
+  return x;
+}
+
+}  // namespace ssfsrvm::ship
