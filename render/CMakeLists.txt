@@ -17,6 +17,8 @@ add_library(ssfsrvm_render STATIC
   imgui_setup.cpp
   figure_renderer.cpp
   demo_figure.cpp
+  plot.cpp
+  contour.cpp
   detail/gl_util.cpp
   detail/section_plot.cpp
 )

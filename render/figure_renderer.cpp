@@ -294,16 +294,36 @@ void FigureRenderer::draw(const HullFigure& figure, const ViewState& view, int f
   const ImGuiIO& io = ImGui::GetIO();
   const float W = io.DisplaySize.x > 0.f ? io.DisplaySize.x : static_cast<float>(fbWidth);
   const float H = io.DisplaySize.y > 0.f ? io.DisplaySize.y : static_cast<float>(fbHeight);
-  const float fx = static_cast<float>(fbWidth) / W;
-  const float fy = static_cast<float>(fbHeight) / H;
   const float infoWidth = view.show_info ? infoContentWidth(figure, fonts) : 0.f;
   const FigureLayout layout = computeFigureLayout(figure, view, W, H, fonts.scale, infoWidth);
   lastLayout_ = layout;
 
-  ensureUploaded(figure);
-  scene_.drawBackground(fbWidth, fbHeight, kBackgroundTop, kBackgroundBottom);
+  drawBackdrop(fbWidth, fbHeight);
+  drawView3d(figure, view, layout.view3d, fbWidth, fbHeight);
 
-  const RectF& a = layout.view3d;
+  if (layout.info_visible) drawInfoWindow(figure, view, layout, fonts);
+  if (layout.sections_visible) drawSectionsWindow(figure, view, layout, fonts);
+}
+
+void FigureRenderer::drawBackdrop(int fbWidth, int fbHeight) {
+  if (fbWidth <= 0 || fbHeight <= 0) return;
+  scene_.drawBackground(fbWidth, fbHeight, kBackgroundTop, kBackgroundBottom);
+}
+
+void FigureRenderer::drawView3d(const HullFigure& figure, const ViewState& view, const RectF& a, int fbWidth,
+                                int fbHeight) {
+  if (fbWidth <= 0 || fbHeight <= 0 || a.w <= 0.f || a.h <= 0.f) return;
+  UiFonts fonts = fonts_;
+  if (fonts.regular == nullptr) fonts.regular = ImGui::GetFont();
+  if (fonts.bold == nullptr) fonts.bold = fonts.regular;
+  const ImGuiIO& io = ImGui::GetIO();
+  const float W = io.DisplaySize.x > 0.f ? io.DisplaySize.x : static_cast<float>(fbWidth);
+  const float H = io.DisplaySize.y > 0.f ? io.DisplaySize.y : static_cast<float>(fbHeight);
+  const float fx = static_cast<float>(fbWidth) / W;
+  const float fy = static_cast<float>(fbHeight) / H;
+  lastLayout_.view3d = a;
+  ensureUploaded(figure);
+
   const float aspect = a.h > 0.f ? a.w / a.h : 1.f;
   OrbitCamera cam = view.camera;
   cam.elevation_deg = std::clamp(cam.elevation_deg, -89.f, 89.f);
@@ -337,9 +357,6 @@ void FigureRenderer::draw(const HullFigure& figure, const ViewState& view, int f
   if (view.show_axes) drawAxesTriad(bg, fonts, a, cam);
   drawCaption(bg, fonts, a, figure.title);
   bg->PopClipRect();
-
-  if (layout.info_visible) drawInfoWindow(figure, view, layout, fonts);
-  if (layout.sections_visible) drawSectionsWindow(figure, view, layout, fonts);
 }
 
 void drawHullFigure(FigureRenderer& renderer, const HullFigure& figure, const ViewState& view, int fbWidth,

@@ -50,6 +50,12 @@ class FigureRenderer {
   /// See drawHullFigure.
   void draw(const HullFigure& figure, const ViewState& view, int fbWidth, int fbHeight);
 
+  /// The parts of draw() for a view of one's own layout: the backdrop gradient over the whole
+  /// framebuffer (clears colour and depth), then the 3-D view with its labels, triad and
+  /// caption inside `area` (display units). Call inside an ImGui frame.
+  void drawBackdrop(int fbWidth, int fbHeight);
+  void drawView3d(const HullFigure& figure, const ViewState& view, const RectF& area, int fbWidth, int fbHeight);
+
   /// The camera used by the last draw (after auto-fit) and the layout it used; the workbench
   /// uses them to turn mouse input into camera motion.
   [[nodiscard]] const OrbitCamera& lastCamera() const { return lastCamera_; }

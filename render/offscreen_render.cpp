@@ -70,3 +70,71 @@ Image renderHullFigureOffscreen(const HullFigure& figure, const ViewState& view,
 }
 
 }  // namespace ssfsrvm::render
+
+namespace ssfsrvm::render {
+
+namespace {
+
+/// Makes `ctx` current for a scope and restores the caller's context after.
+class CurrentImGui {
+ public:
+  explicit CurrentImGui(ImGuiContext* ctx) : previous_(ImGui::GetCurrentContext()) { ImGui::SetCurrentContext(ctx); }
+  ~CurrentImGui() { ImGui::SetCurrentContext(previous_); }
+  CurrentImGui(const CurrentImGui&) = delete;
+  CurrentImGui& operator=(const CurrentImGui&) = delete;
+
+ private:
+  ImGuiContext* previous_;
+};
+
+}  // namespace
+
+OffscreenUi::OffscreenUi(int width, int height, const OffscreenRenderOptions& options)
+    : context_(OffscreenContext::create(width, height)) {
+  IMGUI_CHECKVERSION();
+  gl_.loadOrThrow(context_->procLoader());
+  imgui_ = ImGui::CreateContext();
+  CurrentImGui current(imgui_);
+  ImGuiIO& io = ImGui::GetIO();
+  io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
+  io.DisplayFramebufferScale = ImVec2(1.f, 1.f);
+  io.DeltaTime = 1.f / 60.f;
+  UiSetupOptions ui;
+  ui.scale = options.ui_scale > 0.f ? options.ui_scale
+                                    : uiScaleForDisplay(static_cast<float>(width), static_cast<float>(height));
+  ui.font_path = options.font_path;
+  ui.bold_font_path = options.bold_font_path;
+  fonts_ = setupImGuiFontsAndStyle(ui);
+  renderer_ = std::make_unique<ImGuiRenderer>(gl_);
+}
+
+OffscreenUi::~OffscreenUi() {
+  if (imgui_ != nullptr) {
+    CurrentImGui current(imgui_);
+    context_->makeCurrent();
+    renderer_.reset();  // GL objects go while the context is current
+    ImGui::DestroyContext(imgui_);
+  }
+}
+
+int OffscreenUi::width() const { return context_->width(); }
+int OffscreenUi::height() const { return context_->height(); }
+
+Image OffscreenUi::render(const std::function<void()>& draw, int frames, Rgba clear) {
+  CurrentImGui current(imgui_);
+  context_->makeCurrent();
+  for (int frame = 0; frame < std::max(1, frames); ++frame) {
+    gl_.Disable(GL_SCISSOR_TEST);
+    gl_.Viewport(0, 0, context_->width(), context_->height());
+    gl_.ClearColor(clear.r, clear.g, clear.b, clear.a);
+    gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    renderer_->newFrame();
+    ImGui::NewFrame();
+    draw();
+    ImGui::Render();
+    renderer_->render(ImGui::GetDrawData());
+  }
+  return context_->readPixels();
+}
+
+}  // namespace ssfsrvm::render

@@ -1,19 +1,46 @@
 # ssfsrvm-workbench: the GLFW desktop program. GLFW loads the OpenGL library at run time and
 # the render library calls GL only through its own loaded table, so nothing here links libGL.
 # ImGui's GLFW platform backend comes from the system libimgui.a; its OpenGL renderer backend
-# is not used (render/imgui_renderer.* replaces it).
+# is not used (render/imgui_renderer.* replaces it). --headless renders the same panels through
+# the off-screen context (OSMesa), also through loaded pointers only.
 if(NOT TARGET glfw)
   message(STATUS "GLFW not found: ssfsrvm-workbench is not built")
   return()
 endif()
 
-add_library(ssfsrvm_workbench STATIC workbench.cpp)
+# The panels, the run cases and the test double: no GLFW, shared by the window, --headless
+# and the tests.
+add_library(ssfsrvm_workbench_ui STATIC workbench_ui.cpp run_case.cpp synthetic_run.cpp)
+target_include_directories(ssfsrvm_workbench_ui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/../..")
+target_link_libraries(ssfsrvm_workbench_ui PUBLIC ssfsrvm_render ssfsrvm_solver Threads::Threads PRIVATE ssfsrvm_warnings)
+# The ship run is wired in once the solver builds it (solver/cases/ship_case.cpp in its sources)
+# and, in a git checkout, the file is committed: a file still being written in someone's tree
+# must not break this build.
+get_target_property(_solver_sources ssfsrvm_solver SOURCES)
+set(_ship_case_ready OFF)
+if(_solver_sources MATCHES "ship_case\\.cpp")
+  set(_ship_case_ready ON)
+  find_package(Git QUIET)
+  if(GIT_FOUND AND EXISTS "${CMAKE_SOURCE_DIR}/.git")
+    execute_process(COMMAND "${GIT_EXECUTABLE}" log -1 --format=%h -- solver/cases/ship_case.cpp
+      WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}" OUTPUT_VARIABLE _ship_commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    if(_ship_commit STREQUAL "")
+      set(_ship_case_ready OFF)
+    endif()
+  endif()
+endif()
+if(_ship_case_ready)
+  target_compile_definitions(ssfsrvm_workbench_ui PRIVATE SSFSRVM_HAVE_SHIP_CASE=1)
+  message(STATUS "ssfsrvm-workbench: with the ship run")
+endif()
+
+add_library(ssfsrvm_workbench STATIC workbench.cpp run_workbench.cpp)
 # The header is included as "app/workbench/workbench.hpp".
 target_include_directories(ssfsrvm_workbench PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/../..")
 target_include_directories(ssfsrvm_workbench SYSTEM PRIVATE "${IMGUI_INCLUDEDIR}/backends")
 target_link_libraries(ssfsrvm_workbench
-  PUBLIC ssfsrvm_render
-  PRIVATE glfw PkgConfig::IMGUI ssfsrvm_warnings)
+  PUBLIC ssfsrvm_render ssfsrvm_workbench_ui
+  PRIVATE ssfsrvm_render_offscreen glfw PkgConfig::IMGUI ssfsrvm_warnings)
 
 add_executable(ssfsrvm-workbench main.cpp)
 target_link_libraries(ssfsrvm-workbench PRIVATE ssfsrvm_workbench ssfsrvm_app_common ssfsrvm_warnings)

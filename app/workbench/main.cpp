@@ -1,57 +1,125 @@
-// ssfsrvm-workbench: the desktop program. It shows the same hull view as `ssfsrvm render`, drawn by
-// the same code, for the embedded default hull or a hull of one's own.
+// ssfsrvm-workbench: the desktop program. By default the run workbench (hull view with the active
+// stations, run controls, case panel, section flow, traces) on the embedded default hull or a
+// hull of one's own; --headless draws the same panels off screen into PNG frames; --hull-only
+// shows the hull view alone (as `ssfsrvm render` draws it).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
 
 #include "app/cli/hull_figure.hpp"
 #include "app/cli/hull_options.hpp"
+#include "app/workbench/run_case.hpp"
+#include "app/workbench/run_workbench.hpp"
 #include "app/workbench/workbench.hpp"
 #include "render/demo_figure.hpp"
 #include "solver/common/error.hpp"
 
 int main(int argc, char** argv) {
   using namespace ssfsrvm;
-  CLI::App cli{"SSFSRVM workbench: the hull, its stations and bilge keels in a window.\n"
-               "Mouse: left drag orbits, right or middle drag pans, wheel zooms, double click resets; Esc quits."};
+  CLI::App cli{"SSFSRVM workbench: run a case on a worker thread and watch the section flow and the traces;\n"
+               "--headless writes the same panels as PNG frames without a display.\n"
+               "Mouse over the hull: left drag orbits, right or middle drag pans, wheel zooms, double click resets.\n"
+               "Over a trace: wheel zooms time (Shift: value), drag pans, double click fits. Esc quits."};
   app::HullOptions hull;
   app::ConditionOptions cond;
   app::StationOptions stations;
-  workbench::WorkbenchOptions options;
-  std::string size;
-  bool demo = false, no_vsync = false;
+  workbench::WorkbenchOptions hullOnly;
+  workbench::RunWindowOptions win;
+  workbench::HeadlessOptions headless;
+  std::string size, casePath, out;
+  std::vector<std::string> caseSets;
+  bool demo = false, noVsync = false, hullOnlyMode = false, headlessMode = false, synthetic = false;
+  int frames = 0, benchFrames = 0;
+  double every = 0.1;
+  float uiScale = 0.f;
   app::addCaseFile(cli, hull, cond, &stations);
   app::addHullOptions(cli, hull);
   app::addConditionOptions(cli, cond);
   app::addStationOptions(cli, stations);
-  cli.add_option("--frames", options.frames, "Quit after this many frames (0: run until closed)");
-  cli.add_option("--screenshot", options.screenshot_path, "Save the last frame to this PNG");
-  cli.add_option("--size", size, "Window size WxH (default 1280x800)");
-  cli.add_flag("--no-vsync", no_vsync, "Do not wait for the display's refresh");
-  cli.add_flag("--demo", demo, "Show the renderer's built-in demo figure instead of a hull");
+  cli.add_option("--frames", frames, "Quit after this many frames (0: run until closed)");
+  cli.add_option("--screenshot", win.screenshot_path, "Save the last frame to this PNG");
+  cli.add_option("--size", size, "Window (or --headless image) size WxH (default 1280x800)");
+  cli.add_flag("--no-vsync", noVsync, "Do not wait for the display's refresh");
+  cli.add_flag("--demo", demo, "With --hull-only: the renderer's built-in demo figure instead of a hull");
+  cli.add_flag("--hull-only", hullOnlyMode, "Only the hull view (no run)");
+  cli.add_option("--case", casePath, "Run case file (TOML) for the case panel and the run");
+  cli.add_option("--case-set", caseSets, "Override a run-case parameter: --case-set key=value. Repeatable");
+  cli.add_flag("--synthetic", synthetic, "Run the synthetic roll decay (test double) instead of the ship run");
+  cli.add_flag("--autostart", win.autostart, "Start the run at once");
+  cli.add_flag("--until-finished", win.until_finished, "--frames counts only after the run has ended");
+  cli.add_flag("--no-input", win.no_input, "Ignore the mouse (reproducible screenshots)");
+  cli.add_option("--bench-ui", benchFrames,
+                 "Start the run, draw this many frames without vsync and print frame-time percentiles")
+      ->expected(0, 1)
+      ->default_str("600");
+  cli.add_option("--overlay", win.overlay_csv, "Experiment CSV for the roll plot (time and phi [rad] or roll_deg)");
+  cli.add_option("--export-dir", win.export_dir, "Directory for the PNG and CSV export buttons");
+  cli.add_option("--ui-scale", uiScale, "UI scale (default: the monitor's; --headless: 1)");
+  cli.add_flag("--headless", headlessMode, "No window: render the panels off screen (OSMesa) while the case runs");
+  cli.add_option("--every", every, "--headless: seconds of simulated time between frames")->check(CLI::PositiveNumber);
+  cli.add_option("--out", out, "--headless: output directory (frame_*.png, section_*.png, traces_*.png, final.png, traces.csv)");
   app::addSetOption(cli, hull, cond, &stations);
   try {
     cli.parse(argc, argv);
-    if (!size.empty()) {
-      int w = 0, h = 0;
-      if (std::sscanf(size.c_str(), "%dx%d", &w, &h) != 2 || w < 64 || h < 64)
-        throw InputError("--size", "'" + size + "' is not WxH with both at least 64");
-      options.width = w;
-      options.height = h;
+    if (cli.count("--bench-ui") > 0 && benchFrames <= 0) benchFrames = 600;
+    int w = 1280, h = 800;
+    if (!size.empty() && (std::sscanf(size.c_str(), "%dx%d", &w, &h) != 2 || w < 64 || h < 64))
+      throw InputError("--size", "'" + size + "' is not WxH with both at least 64");
+
+    if (hullOnlyMode) {
+      hullOnly.width = w, hullOnly.height = h, hullOnly.frames = frames;
+      hullOnly.screenshot_path = win.screenshot_path;
+      hullOnly.vsync = !noVsync;
+      if (demo) return workbench::runWorkbench(render::makeDemoHullFigure(2), hullOnly);
     }
-    options.vsync = !no_vsync;
-    if (demo) return workbench::runWorkbench(render::makeDemoHullFigure(2), options);
     const app::ResolvedHull r = app::resolveHull(hull, cond);
     cases::HullReportOptions opt;
     opt.condition = r.condition;
     opt.stations = stations.count;
     opt.spacing = app::spacingOf(stations);
     const cases::HullReport rep = cases::makeHullReport(r.loaded.mesh, r.loaded.report, r.keels, opt);
-    return workbench::runWorkbench(app::hullFigure(r.loaded.mesh, rep), options);
+    render::HullFigure figure = app::hullFigure(r.loaded.mesh, rep);
+    if (hullOnlyMode) return workbench::runWorkbench(std::move(figure), hullOnly);
+
+    std::unique_ptr<workbench::RunCase> runCase = synthetic ? nullptr : workbench::makeShipCase();
+    if (!runCase) {
+      runCase = workbench::makeSyntheticCase();
+      // Put the test double's stations on this hull.
+      const auto& box = r.loaded.report.bounds;
+      if (box.hi.x() > box.lo.x()) {
+        auto set = [&](const char* key, double v) { runCase->table().setFromText(key, std::to_string(v), "hull"); };
+        set("synthetic.x_aft", box.lo.x());
+        set("synthetic.length", box.hi.x() - box.lo.x());
+        set("synthetic.beam", box.hi.y() - box.lo.y());
+        set("synthetic.draft", rep.floating ? rep.position.draft : 0.4 * (box.hi.z() - box.lo.z()));
+      }
+    }
+    if (!casePath.empty()) runCase->table().loadFile(casePath);
+    for (const std::string& a : caseSets) runCase->table().assign(a, "--case-set");
+
+    if (headlessMode) {
+      headless.width = w, headless.height = h;
+      headless.every = every;
+      headless.out_dir = out;
+      headless.ui_scale = uiScale > 0.f ? uiScale : 1.f;
+      headless.overlay_csv = win.overlay_csv;
+      headless.case_path = casePath.empty() ? std::string("case.toml") : casePath;
+      return workbench::runHeadless(std::move(figure), *runCase, headless);
+    }
+    win.width = w, win.height = h;
+    win.frames = frames;
+    win.vsync = !noVsync;
+    win.bench_frames = benchFrames;
+    win.ui_scale = uiScale;
+    win.case_path = casePath.empty() ? std::string("case.toml") : casePath;
+    return workbench::runWorkbenchWindow(std::move(figure), *runCase, win);
   } catch (const CLI::ParseError& e) {
     return cli.exit(e);
   } catch (const InputError& e) {
     std::cerr << "ssfsrvm-workbench: " << e.what() << "\n";
     return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "ssfsrvm-workbench: " << e.what() << "\n";
+    return 1;
   }
 }

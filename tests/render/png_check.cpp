@@ -1,12 +1,15 @@
-// ssfsrvm_png_check FILE.png [--width W] [--height H] [--min-fraction F]
+// ssfsrvm_png_check FILE.png [--width W] [--height H] [--min-fraction F] [--has x,y,w,h,r,g,b]...
 // Exit 0 when the PNG exists, has the expected size and is not blank: at least F (default 0.2)
-// of its pixels differ from its most frequent colour, and its colours vary.
+// of its pixels differ from its most frequent colour, and its colours vary; every --has rectangle
+// holds at least 20 pixels within 40 of the colour r,g,b (a panel's typical colour is drawn there).
 #include "render/image.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <string>
+#include <vector>
 
 int main(int argc, char** argv) {
   if (argc < 2) {
@@ -16,11 +19,18 @@ int main(int argc, char** argv) {
   int width = -1;
   int height = -1;
   double minFraction = 0.2;
+  struct Has { int x, y, w, h, r, g, b; };
+  std::vector<Has> has;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--width") width = std::atoi(argv[i + 1]);
     else if (a == "--height") height = std::atoi(argv[i + 1]);
     else if (a == "--min-fraction") minFraction = std::atof(argv[i + 1]);
+    else if (a == "--has") {
+      Has h{};
+      if (std::sscanf(argv[i + 1], "%d,%d,%d,%d,%d,%d,%d", &h.x, &h.y, &h.w, &h.h, &h.r, &h.g, &h.b) != 7) return 2;
+      has.push_back(h);
+    }
     else {
       std::fprintf(stderr, "unknown argument %s\n", a.c_str());
       return 2;
@@ -40,6 +50,19 @@ int main(int argc, char** argv) {
     if (fraction < minFraction || sd[0] + sd[1] + sd[2] < 15.0) {
       std::fprintf(stderr, "the image looks blank\n");
       return 1;
+    }
+    for (const Has& h : has) {
+      int n = 0;
+      for (int y = h.y; y < std::min(img.height, h.y + h.h); ++y)
+        for (int x = h.x; x < std::min(img.width, h.x + h.w); ++x) {
+          const auto p = img.at(x, y);
+          if (std::abs(p.r - h.r) <= 40 && std::abs(p.g - h.g) <= 40 && std::abs(p.b - h.b) <= 40) ++n;
+        }
+      std::printf("  region %d,%d %dx%d: %d pixels near %d,%d,%d\n", h.x, h.y, h.w, h.h, n, h.r, h.g, h.b);
+      if (n < 20) {
+        std::fprintf(stderr, "expected colour %d,%d,%d missing in region %d,%d %dx%d\n", h.r, h.g, h.b, h.x, h.y, h.w, h.h);
+        return 1;
+      }
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\n", e.what());

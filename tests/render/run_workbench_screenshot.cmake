@@ -2,7 +2,7 @@
 # Variables: XVFB_RUN, WORKBENCH, CHECKER, OUT.
 file(REMOVE "${OUT}")
 execute_process(
-  COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x800x24" "${WORKBENCH}" --frames 5 --screenshot "${OUT}"
+  COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x800x24" "${WORKBENCH}" --hull-only --frames 5 --screenshot "${OUT}"
   RESULT_VARIABLE rc
   TIMEOUT 60)
 if(NOT rc EQUAL 0)

@@ -1,0 +1,56 @@
+#include "app/workbench/run_case.hpp"
+
+#include "app/workbench/synthetic_run.hpp"
+
+#if SSFSRVM_HAVE_SHIP_CASE
+#include "solver/cases/ship_case.hpp"
+#endif
+
+namespace ssfsrvm::workbench {
+
+namespace {
+
+// The table points into the case struct: both live here and never move.
+class SyntheticRunCase final : public RunCase {
+ public:
+  SyntheticRunCase() { declareSyntheticCase(table_, case_); }
+  std::string kind() const override { return "synthetic"; }
+  cases::ParamTable& table() override { return table_; }
+  std::unique_ptr<cases::Simulation<cases::RunSnapshot>> makeRun(const std::filesystem::path&) override {
+    return makeSyntheticRun(case_);
+  }
+
+ private:
+  SyntheticCase case_;
+  cases::ParamTable table_;
+};
+
+#if SSFSRVM_HAVE_SHIP_CASE
+class ShipRunCase final : public RunCase {
+ public:
+  ShipRunCase() { cases::declareShipCase(table_, case_); }
+  std::string kind() const override { return "ship"; }
+  cases::ParamTable& table() override { return table_; }
+  std::unique_ptr<cases::Simulation<cases::RunSnapshot>> makeRun(const std::filesystem::path& out) override {
+    return cases::makeShipRun(case_, out);
+  }
+
+ private:
+  cases::ShipCase case_;
+  cases::ParamTable table_;
+};
+#endif
+
+}  // namespace
+
+std::unique_ptr<RunCase> makeSyntheticCase() { return std::make_unique<SyntheticRunCase>(); }
+
+std::unique_ptr<RunCase> makeShipCase() {
+#if SSFSRVM_HAVE_SHIP_CASE
+  return std::make_unique<ShipRunCase>();
+#else
+  return nullptr;
+#endif
+}
+
+}  // namespace ssfsrvm::workbench

@@ -1,0 +1,29 @@
+#pragma once
+// What the workbench runs: a case whose parameters live in a ParamTable (the case panel is
+// generated from it, loaded from and saved to TOML) and which makes a Simulation<RunSnapshot>.
+#include "solver/cases/params.hpp"
+#include "solver/cases/run_snapshot.hpp"
+#include "solver/cases/runner.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace ssfsrvm::workbench {
+
+class RunCase {
+ public:
+  virtual ~RunCase() = default;
+  /// "synthetic" (the test double) or "ship".
+  [[nodiscard]] virtual std::string kind() const = 0;
+  virtual cases::ParamTable& table() = 0;
+  /// A new run of the present parameters; `out_dir` empty: the run writes nothing.
+  virtual std::unique_ptr<cases::Simulation<cases::RunSnapshot>> makeRun(const std::filesystem::path& out_dir) = 0;
+};
+
+/// The synthetic roll decay (synthetic_run.hpp).
+std::unique_ptr<RunCase> makeSyntheticCase();
+/// The ship run (solver/cases/ship_case.hpp) when it is built in, else null.
+std::unique_ptr<RunCase> makeShipCase();
+
+}  // namespace ssfsrvm::workbench

@@ -1,0 +1,324 @@
+#include "app/workbench/run_workbench.hpp"
+
+#include "app/workbench/workbench_ui.hpp"
+#include "render/gl_api.hpp"
+#include "render/image.hpp"
+#include "render/imgui_renderer.hpp"
+#include "render/imgui_setup.hpp"
+#include "render/offscreen_render.hpp"
+#include "render/readback.hpp"
+#include "solver/cases/runner.hpp"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <vector>
+
+namespace ssfsrvm::workbench {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+void* glfwLoader(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
+
+void printGlfwError(int code, const char* description) {
+  std::fprintf(stderr, "ssfsrvm-workbench: GLFW error %d: %s\n", code, description);
+}
+
+struct Glfw {
+  bool ok = false;
+  GLFWwindow* window = nullptr;
+  Glfw() {
+    glfwSetErrorCallback(printGlfwError);
+    ok = glfwInit() == GLFW_TRUE;
+  }
+  ~Glfw() {
+    if (window != nullptr) glfwDestroyWindow(window);
+    if (ok) glfwTerminate();
+  }
+  Glfw(const Glfw&) = delete;
+  Glfw& operator=(const Glfw&) = delete;
+};
+
+struct ImGuiCtx {
+  ImGuiContext* context = nullptr;
+  bool platform = false;
+  ImGuiCtx() {
+    IMGUI_CHECKVERSION();
+    context = ImGui::CreateContext();
+    ImGui::SetCurrentContext(context);
+  }
+  ~ImGuiCtx() {
+    if (platform) ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext(context);
+  }
+  ImGuiCtx(const ImGuiCtx&) = delete;
+  ImGuiCtx& operator=(const ImGuiCtx&) = delete;
+};
+
+std::string numbered(const std::string& dir, const std::string& stem, int n, const char* ext) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%s_%05d.%s", stem.c_str(), n, ext);
+  return (std::filesystem::path(dir) / buf).string();
+}
+
+const render::RectF* panelRect(const PanelRects& r, const std::string& what) {
+  if (what == "hull") return &r.hull;
+  if (what == "section") return &r.section;
+  if (what == "traces") return &r.traces;
+  if (what == "run") return &r.run;
+  if (what == "case") return &r.kase;
+  return nullptr;
+}
+
+}  // namespace
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = std::clamp(p, 0.0, 100.0) / 100.0 * static_cast<double>(v.size() - 1);
+  const auto i = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t j = std::min(v.size() - 1, i + 1);
+  return v[i] + (pos - static_cast<double>(i)) * (v[j] - v[i]);
+}
+
+int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindowOptions& o) {
+  Glfw glfw;
+  if (!glfw.ok) {
+    std::fprintf(stderr, "ssfsrvm-workbench: cannot initialise GLFW (is a display available? --headless needs none)\n");
+    return 1;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_DEPTH_BITS, 24);
+  glfw.window = glfwCreateWindow(o.width, o.height, "SSFSRVM workbench", nullptr, nullptr);
+  if (glfw.window == nullptr) {
+    std::fprintf(stderr, "ssfsrvm-workbench: cannot create a window with an OpenGL 3.3 core context\n");
+    return 1;
+  }
+  glfwMakeContextCurrent(glfw.window);
+  const bool timed = o.frames > 0 || o.bench_frames > 0;
+  glfwSwapInterval(o.vsync && !timed ? 1 : 0);
+  render::GlApi gl;
+  try {
+    gl.loadOrThrow(&glfwLoader);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ssfsrvm-workbench: %s\n", e.what());
+    return 1;
+  }
+  ImGuiCtx imgui;
+  imgui.platform = ImGui_ImplGlfw_InitForOpenGL(glfw.window, true);
+  if (!imgui.platform) {
+    std::fprintf(stderr, "ssfsrvm-workbench: ImGui GLFW platform backend failed\n");
+    return 1;
+  }
+  float xs = 1.f, ys = 1.f;
+  glfwGetWindowContentScale(glfw.window, &xs, &ys);
+  render::UiSetupOptions uiOpt;
+  uiOpt.scale = o.ui_scale > 0.f ? o.ui_scale : std::clamp(std::max(xs, ys), 1.f, 3.f);
+  const render::UiFonts fonts = render::setupImGuiFontsAndStyle(uiOpt);
+
+  int status = 0;
+  // The runner is declared before the UI objects and outlives nothing GL: it is stopped (and
+  // its worker joined) when this block ends, whatever the path out.
+  cases::Runner<cases::RunSnapshot> runner;
+  try {
+    render::ImGuiRenderer imguiRenderer(gl);
+    WorkbenchUi ui(gl, fonts, std::move(hull), &runCase);
+    ui.camera_input = !o.no_input;
+    ui.case_path = o.case_path;
+    if (!o.overlay_csv.empty()) {
+      try {
+        ui.setOverlay(loadTraceCsv(o.overlay_csv));
+        ui.overlay_path = o.overlay_csv;
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "ssfsrvm-workbench: %s\n", e.what());
+        return 2;
+      }
+    }
+    auto startRun = [&] {
+      try {
+        runner.start(runCase.makeRun({}));
+        ui.setMessage("");
+      } catch (const std::exception& e) {
+        ui.setMessage(std::string("cannot start: ") + e.what());
+      }
+    };
+    if (o.autostart || o.bench_frames > 0) startRun();
+
+    std::vector<double> frameMs;
+    int fbW = 0, fbH = 0, counted = 0, exportCount = 0;
+    bool shotTaken = false;
+    std::shared_ptr<const cases::RunSnapshot> snap;
+    auto drawFrame = [&]() -> UiRequests {
+      glfwGetFramebufferSize(glfw.window, &fbW, &fbH);
+      imguiRenderer.newFrame();
+      ImGui_ImplGlfw_NewFrame();
+      if (o.no_input) {
+        ImGuiIO& io = ImGui::GetIO();
+        io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+        for (bool& d : io.MouseDown) d = false;
+        io.MouseWheel = io.MouseWheelH = 0.f;
+      }
+      ImGui::NewFrame();
+      snap = runner.latest();  // a pointer copy under the runner's short lock; drawn without one
+      const RunStatus st{runner.state(), runner.error()};
+      UiRequests req = ui.draw(snap.get(), st, fbW, fbH);
+      ImGui::Render();
+      imguiRenderer.render(ImGui::GetDrawData());
+      return req;
+    };
+    const float fbScale = [&] {
+      int w = 0, h = 0, ww = 0, wh = 0;
+      glfwGetFramebufferSize(glfw.window, &w, &h);
+      glfwGetWindowSize(glfw.window, &ww, &wh);
+      return ww > 0 ? static_cast<float>(w) / static_cast<float>(ww) : 1.f;
+    }();
+
+    while (!glfwWindowShouldClose(glfw.window)) {
+      const auto t0 = Clock::now();
+      glfwPollEvents();
+      if (glfwGetKey(glfw.window, GLFW_KEY_ESCAPE) == GLFW_PRESS) glfwSetWindowShouldClose(glfw.window, GLFW_TRUE);
+      int w = 0, h = 0;
+      glfwGetFramebufferSize(glfw.window, &w, &h);
+      if (w <= 0 || h <= 0) {
+        glfwWaitEventsTimeout(0.1);
+        continue;
+      }
+      const UiRequests req = drawFrame();
+      if (!req.export_png.empty() || req.export_csv) {
+        std::error_code ec;
+        std::filesystem::create_directories(o.export_dir, ec);
+        ++exportCount;
+        try {
+          if (!req.export_png.empty()) {
+            const render::Image shot = render::readFramebufferRgba(gl, fbW, fbH);
+            const render::RectF* r = panelRect(ui.rects(), req.export_png);
+            const std::string path = numbered(o.export_dir, "workbench_" + req.export_png, exportCount, "png");
+            render::writePng(r != nullptr ? cropImage(shot, *r, fbScale) : shot, path);
+            ui.setMessage("wrote " + path);
+          }
+          if (req.export_csv && snap) {
+            const std::string path = numbered(o.export_dir, "traces", exportCount, "csv");
+            writeTracesCsv(snap->trace, path);
+            ui.setMessage("wrote " + path);
+          }
+        } catch (const std::exception& e) {
+          ui.setMessage(e.what());
+        }
+      }
+      const cases::RunState state = runner.state();
+      const bool ended = state == cases::RunState::Finished || state == cases::RunState::Stopped ||
+                         state == cases::RunState::Failed || state == cases::RunState::Idle;
+      if (!o.until_finished || ended) ++counted;
+      const bool last = o.frames > 0 && counted >= o.frames;
+      if (last && !o.screenshot_path.empty()) {
+        render::writePng(render::readFramebufferRgba(gl, fbW, fbH), o.screenshot_path);
+        shotTaken = true;
+      }
+      glfwSwapBuffers(glfw.window);
+      // Commands go to the worker between its steps; stop joins after the step under way.
+      if (req.start) startRun();
+      if (req.pause) runner.pause();
+      if (req.resume) runner.resume();
+      if (req.stop) runner.stop();
+      if (o.bench_frames > 0) {
+        frameMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        if (static_cast<int>(frameMs.size()) >= o.bench_frames + 10) {
+          const std::vector<double> v(frameMs.begin() + 10, frameMs.end());  // the first frames compile shaders
+          const auto s = runner.latest();
+          std::printf("bench-ui %dx%d, %zu frames while the run stepped (%ld steps, %s): frame time p50 %.2f ms, "
+                      "p95 %.2f ms, p99 %.2f ms, max %.2f ms (target < 33 ms)\n",
+                      fbW, fbH, v.size(), runner.steps(), state == cases::RunState::Running ? "running" : "ended",
+                      percentile(v, 50), percentile(v, 95), percentile(v, 99), *std::max_element(v.begin(), v.end()));
+          break;
+        }
+      }
+      if (last) break;
+    }
+    if (!o.screenshot_path.empty() && !shotTaken) {
+      drawFrame();
+      render::writePng(render::readFramebufferRgba(gl, fbW, fbH), o.screenshot_path);
+    }
+    runner.stop();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ssfsrvm-workbench: %s\n", e.what());
+    status = 1;
+  }
+  return status;
+}
+
+int runHeadless(render::HullFigure hull, RunCase& runCase, const HeadlessOptions& o) {
+  if (o.out_dir.empty()) {
+    std::fprintf(stderr, "ssfsrvm-workbench: --headless needs --out DIR\n");
+    return 2;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(o.out_dir, ec);
+  if (ec) {
+    std::fprintf(stderr, "ssfsrvm-workbench: cannot create %s: %s\n", o.out_dir.c_str(), ec.message().c_str());
+    return 2;
+  }
+  render::OffscreenRenderOptions ro;
+  ro.ui_scale = o.ui_scale;
+  render::OffscreenUi off(o.width, o.height, ro);
+  WorkbenchUi ui(off.gl(), off.fonts(), std::move(hull), &runCase);
+  ui.camera_input = false;
+  ui.case_path = o.case_path;
+  if (!o.overlay_csv.empty()) {
+    ui.setOverlay(loadTraceCsv(o.overlay_csv));
+    ui.overlay_path = o.overlay_csv;
+  }
+
+  auto sim = runCase.makeRun({});
+  RunStatus status{cases::RunState::Running, {}};
+  int written = 0;
+  const auto t0 = Clock::now();
+  double renderMs = 0;
+  auto emit = [&](const cases::RunSnapshot& s, const std::string& finalName) {
+    const auto r0 = Clock::now();
+    // Two frames first: ImGui's first frame differs (focus, sizes); later frames are steady.
+    const render::Image img = off.render([&] { ui.draw(&s, status, o.width, o.height); }, written == 0 ? 2 : 1);
+    renderMs += std::chrono::duration<double, std::milli>(Clock::now() - r0).count();
+    if (!finalName.empty()) {
+      render::writePng(img, (std::filesystem::path(o.out_dir) / finalName).string());
+      return;
+    }
+    render::writePng(img, numbered(o.out_dir, "frame", written, "png"));
+    render::writePng(cropImage(img, ui.rects().section), numbered(o.out_dir, "section", written, "png"));
+    render::writePng(cropImage(img, ui.rects().traces), numbered(o.out_dir, "traces", written, "png"));
+    ++written;
+  };
+  const double every = o.every > 0 ? o.every : 0.1;
+  cases::RunSnapshot s = sim->snapshot();
+  emit(s, "");
+  double next = s.t + every;
+  while (!sim->finished() && written < o.max_frames) {
+    sim->step();
+    s = sim->snapshot();  // the simulated time is known only through the snapshot
+    if (s.t + 1e-9 * every >= next) {
+      emit(s, "");
+      while (next <= s.t + 1e-9 * every) next += every;
+    }
+  }
+  status.state = sim->finished() ? cases::RunState::Finished : cases::RunState::Stopped;
+  emit(s, "final.png");
+  writeTracesCsv(s.trace, (std::filesystem::path(o.out_dir) / "traces.csv").string());
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  std::printf("ssfsrvm-workbench --headless: %d frames every %.3g s of simulated time (t = %.3f s, %ld steps) in %s; "
+              "%.1f s wall, %.1f ms per frame rendered\n",
+              written, every, s.t, s.step, o.out_dir.c_str(), wall, written > 0 ? renderMs / (written + 1) : 0.0);
+  return 0;
+}
+
+}  // namespace ssfsrvm::workbench

@@ -1,0 +1,578 @@
+#include "app/workbench/workbench_ui.hpp"
+
+#include "solver/common/error.hpp"
+#include "solver/section/station_model.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+namespace ssfsrvm::workbench {
+
+namespace {
+
+constexpr ImGuiWindowFlags kPanel = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                    ImGuiWindowFlags_NoBringToFrontOnFocus;
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+void placeWindow(const render::RectF& r) {
+  ImGui::SetNextWindowPos(ImVec2(r.x, r.y), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(r.w, r.h), ImGuiCond_Always);
+}
+
+const char* stateName(cases::RunState s) {
+  switch (s) {
+    case cases::RunState::Idle: return "idle";
+    case cases::RunState::Running: return "running";
+    case cases::RunState::Paused: return "paused";
+    case cases::RunState::Finished: return "finished";
+    case cases::RunState::Stopped: return "stopped";
+    case cases::RunState::Failed: return "failed";
+  }
+  return "?";
+}
+
+std::string clockText(double seconds) {
+  if (!(seconds >= 0)) return "--";
+  const long s = std::lround(seconds);
+  char buf[32];
+  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  else std::snprintf(buf, sizeof buf, "%ld:%02ld", s / 60, s % 60);
+  return buf;
+}
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) {
+    const auto b = cell.find_first_not_of(" \t\r\"");
+    const auto e = cell.find_last_not_of(" \t\r\"");
+    out.push_back(b == std::string::npos ? std::string() : cell.substr(b, e - b + 1));
+  }
+  return out;
+}
+
+}  // namespace
+
+TraceOverlay loadTraceCsv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "cannot open the CSV file");
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(path + ":1", "empty file");
+  const std::vector<std::string> head = splitCsv(line);
+  int ct = -1, cr = -1;
+  double factor = 1.0;
+  for (int i = 0; i < static_cast<int>(head.size()); ++i) {
+    std::string h = head[static_cast<std::size_t>(i)];
+    std::transform(h.begin(), h.end(), h.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ct < 0 && (h == "time" || h == "t")) ct = i;
+    if (cr < 0 && h == "phi") cr = i, factor = kDeg;
+    if (cr < 0 && (h == "roll_deg" || h == "roll")) cr = i, factor = 1.0;
+  }
+  if (ct < 0 || cr < 0) throw InputError(path + ":1", "needs a 'time' (or 't') column and a 'phi' (rad) or 'roll_deg' column");
+  TraceOverlay o;
+  o.label = std::filesystem::path(path).stem().string();
+  int lineNo = 1;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (line.empty() || line == "\r") continue;
+    const std::vector<std::string> cells = splitCsv(line);
+    if (cells.size() <= static_cast<std::size_t>(std::max(ct, cr)))
+      throw InputError(path + ":" + std::to_string(lineNo), "too few columns");
+    auto number = [&](int col) {
+      const std::string& cell = cells[static_cast<std::size_t>(col)];
+      char* end = nullptr;
+      const double v = std::strtod(cell.c_str(), &end);
+      if (cell.empty() || *end != '\0' || !std::isfinite(v))
+        throw InputError(path + ":" + std::to_string(lineNo), "'" + cell + "' in column " + head[static_cast<std::size_t>(col)] + " is not a number");
+      return v;
+    };
+    const double t = number(ct);
+    const double r = number(cr);
+    if (!o.t.empty() && t < o.t.back()) throw InputError(path + ":" + std::to_string(lineNo), "time decreases");
+    o.t.push_back(static_cast<float>(t));
+    o.roll_deg.push_back(static_cast<float>(r * factor));
+  }
+  if (o.t.empty()) throw InputError(path, "no data rows");
+  return o;
+}
+
+PanelRects computeWorkbenchLayout(float W, float H, float s) {
+  PanelRects r;
+  const float m = std::round(8.f * s);
+  const float leftW = std::round(0.40f * W);
+  const float hullH = std::round(0.40f * H);
+  const float runH = std::round(std::min(200.f * s, 0.26f * H));
+  r.hull = {m, m, leftW, hullH};
+  r.run = {m, r.hull.y + hullH + m, leftW, runH};
+  r.kase = {m, r.run.y + runH + m, leftW, std::max(40.f, H - (r.run.y + runH + m) - m)};
+  const float rx = leftW + 2.f * m;
+  const float rw = W - rx - m;
+  const float secH = std::round(0.50f * H);
+  r.section = {rx, m, rw, secH};
+  r.traces = {rx, m + secH + m, rw, std::max(40.f, H - (secH + 3.f * m))};
+  return r;
+}
+
+std::array<render::LinePlot, 4> tracePlots(const cases::TraceLog& trace) {
+  std::array<render::LinePlot, 4> p;
+  const char* titles[4] = {"Roll", "Heave", "Sway", "Pitch"};
+  const char* units[4] = {"[deg]", "[m]", "[m]", "[deg]"};
+  const int dof[4] = {2, 1, 0, 3};  // TraceSample order: sway, heave, roll, pitch
+  const double scale[4] = {kDeg, 1.0, 1.0, kDeg};
+  const render::Rgba colours[4] = {{0.80f, 0.20f, 0.10f, 1.f}, {0.10f, 0.35f, 0.75f, 1.f},
+                                   {0.10f, 0.55f, 0.30f, 1.f}, {0.50f, 0.25f, 0.65f, 1.f}};
+  const std::size_t n = trace.size();
+  for (int k = 0; k < 4; ++k) {
+    render::LinePlot& plot = p[static_cast<std::size_t>(k)];
+    plot.title = titles[k];
+    plot.y_label = units[k];
+    plot.x_label = "t [s]";
+    plot.show_x_tick_labels = k == 3;
+    plot.show_legend = k == 0;  // one legend: computed against experiment
+    render::PlotSeries s;
+    s.label = "computed";
+    s.colour = colours[k];
+    s.x.reserve(n);
+    s.y.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const cases::TraceSample& smp = trace[i];
+      s.x.push_back(static_cast<float>(smp.t));
+      s.y.push_back(static_cast<float>(smp.position[dof[k]] * scale[k]));
+    }
+    plot.series.push_back(std::move(s));
+  }
+  return p;
+}
+
+render::SectionFlowFigure sectionFigure(const section::StationView& v, double beam, double draft, int ny, int nz) {
+  render::SectionFlowFigure f;
+  char title[96];
+  std::snprintf(title, sizeof title, "Station %ld   x = %.3f m   t = %.2f s", v.id, v.x, v.t);
+  f.title = title;
+  f.title += "   vorticity";
+  // A steady window around the section so the picture does not jump as the body moves.
+  double b = beam, d = draft;
+  if (!(b > 0) || !(d > 0)) {
+    double ylo = 1e30, yhi = -1e30, zlo = 1e30, zhi = -1e30;
+    for (const auto& loop : v.body)
+      for (const auto& q : loop) ylo = std::min(ylo, q[0]), yhi = std::max(yhi, q[0]), zlo = std::min(zlo, q[1]), zhi = std::max(zhi, q[1]);
+    b = yhi > ylo ? yhi - ylo : 1.0;
+    d = zlo < 0 ? -zlo : 0.5 * b;
+  }
+  const double y0 = -1.6 * b, y1 = 1.6 * b, z0 = -d - 0.9 * b, z1 = 0.45 * b;
+  f.y0 = static_cast<float>(y0), f.y1 = static_cast<float>(y1), f.z0 = static_cast<float>(z0), f.z1 = static_cast<float>(z1);
+  const section::VorticityGrid g = section::vorticityOnGrid(v, y0, y1, z0, z1, ny, nz);
+  f.omega.x0 = g.y0, f.omega.y0 = g.z0, f.omega.dx = g.dy, f.omega.dy = g.dz;
+  f.omega.nx = g.ny, f.omega.ny = g.nz;
+  f.omega.v = g.omega;
+  for (const auto& loop : v.body) {
+    std::vector<std::array<float, 2>> l;
+    for (const auto& q : loop) l.push_back({static_cast<float>(q[0]), static_cast<float>(q[1])});
+    f.body.push_back(std::move(l));
+  }
+  for (const auto& q : v.surface) f.surface.push_back({static_cast<float>(q[0]), static_cast<float>(q[1])});
+  for (const auto& q : v.blobs)
+    f.blobs.push_back({static_cast<float>(q[0]), static_cast<float>(q[1]), static_cast<float>(q[2])});
+  return f;
+}
+
+WorkbenchUi::WorkbenchUi(const render::GlApi& gl, render::UiFonts fonts, render::HullFigure hull, RunCase* runCase,
+                         int msaaSamples)
+    : fonts_(fonts), figureRenderer_(gl, fonts, msaaSamples), baseHull_(std::move(hull)), hull_(baseHull_), case_(runCase) {
+  view_.show_info = false;
+  view_.show_sections = false;
+  hull_.stations.clear();
+}
+
+void WorkbenchUi::updateActiveStations(const cases::RunSnapshot* snap) {
+  std::vector<double> xs;
+  if (snap != nullptr)
+    for (const auto& st : snap->stations) xs.push_back(st.x);
+  if (xs == shownStations_ && station_ == shownPick_) return;
+  shownStations_ = xs;
+  shownPick_ = station_;
+  // The run's planes replace the report's: they are the ones with flow in them.
+  hull_.stations.clear();
+  const render::Bounds3 b = render::figureBounds(baseHull_);
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    render::StationPlane p;
+    p.x = static_cast<float>(xs[i]);
+    p.y_min = b.valid ? b.min[1] * 1.15f : -1.f;
+    p.y_max = b.valid ? b.max[1] * 1.15f : 1.f;
+    p.z_min = b.valid ? b.min[2] - 0.1f * (b.max[2] - b.min[2]) : 0.f;
+    p.z_max = b.valid ? b.max[2] + 0.1f * (b.max[2] - b.min[2]) : 1.f;
+    const bool picked = static_cast<int>(i) == station_;
+    p.fill = picked ? render::Rgba{0.85f, 0.35f, 0.10f, 0.28f} : render::Rgba{0.15f, 0.55f, 0.60f, 0.20f};
+    p.outline = picked ? render::Rgba{0.75f, 0.25f, 0.05f, 0.95f} : render::Rgba{0.10f, 0.40f, 0.45f, 0.85f};
+    p.label = "St " + std::to_string(snap->stations[i].id);
+    hull_.stations.push_back(p);
+  }
+  ++hull_.revision;
+}
+
+UiRequests WorkbenchUi::draw(const cases::RunSnapshot* snap, const RunStatus& status, int fbWidth, int fbHeight) {
+  UiRequests req;
+  const ImGuiIO& io = ImGui::GetIO();
+  const float W = io.DisplaySize.x, H = io.DisplaySize.y;
+  rects_ = computeWorkbenchLayout(W, H, fonts_.scale);
+  if (snap != nullptr && !snap->stations.empty()) station_ = std::clamp(station_, 0, static_cast<int>(snap->stations.size()) - 1);
+  figureRenderer_.drawBackdrop(fbWidth, fbHeight);
+  drawHullPanel(snap, fbWidth, fbHeight);
+  drawRunPanel(snap, status, req);
+  drawCasePanel(status);
+  drawSectionPanel(snap);
+  drawTracesPanel(snap);
+  return req;
+}
+
+void WorkbenchUi::drawHullPanel(const cases::RunSnapshot* snap, int fbWidth, int fbHeight) {
+  updateActiveStations(snap);
+  placeWindow(rects_.hull);
+  ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0, 0, 0, 0));
+  if (ImGui::Begin("Hull  \xC2\xB7  active stations###Hull", nullptr, kPanel | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    const ImVec2 a = ImGui::GetContentRegionAvail();
+    const render::RectF area{p.x, p.y, std::max(1.f, a.x), std::max(1.f, a.y)};
+    ImGui::InvisibleButton("##view3d", ImVec2(area.w, area.h),
+                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
+    const bool hovered = ImGui::IsItemHovered() || ImGui::IsItemActive();
+    figureRenderer_.drawView3d(hull_, view_, area, fbWidth, fbHeight);
+    if (camera_input) camera_.update(view_, figureRenderer_, hovered);
+  }
+  ImGui::End();
+  ImGui::PopStyleColor();
+}
+
+void WorkbenchUi::drawRunPanel(const cases::RunSnapshot* snap, const RunStatus& status, UiRequests& req) {
+  placeWindow(rects_.run);
+  if (ImGui::Begin("Run###Run", nullptr, kPanel | ImGuiWindowFlags_NoScrollbar)) {
+    const cases::RunState st = status.state;
+    const bool running = st == cases::RunState::Running;
+    const bool paused = st == cases::RunState::Paused;
+    const bool active = running || paused;
+    ImGui::Text("%s", snap != nullptr && !snap->case_name.empty() ? snap->case_name.c_str() : "no run yet");
+    ImGui::BeginDisabled(active || case_ == nullptr);
+    if (ImGui::Button("Start")) req.start = true;
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!running);
+    if (ImGui::Button("Pause")) req.pause = true;
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!paused);
+    if (ImGui::Button("Resume")) req.resume = true;
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!active);
+    if (ImGui::Button("Stop")) req.stop = true;
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::TextDisabled("state: %s", stateName(st));
+
+    const double t = snap != nullptr ? snap->t : 0.0;
+    const double tEnd = snap != nullptr ? snap->t_end : 0.0;
+    const float frac = tEnd > 0 ? static_cast<float>(std::clamp(t / tEnd, 0.0, 1.0)) : 0.f;
+    char bar[96];
+    std::snprintf(bar, sizeof bar, "t = %.2f / %.2f s   (%.0f %%)", t, tEnd, 100.0 * frac);
+    ImGui::ProgressBar(frac, ImVec2(-1.f, 0.f), bar);
+    if (snap != nullptr) {
+      ImGui::Text("step %ld / %ld     %.0f steps/s     ETA %s", snap->step, snap->steps, snap->steps_per_second,
+                  active ? clockText(snap->eta_seconds).c_str() : "--");
+      if (!snap->status.empty()) ImGui::TextDisabled("%s", snap->status.c_str());
+    } else {
+      ImGui::TextDisabled("Start runs the case below on a worker thread.");
+    }
+    if (!status.error.empty()) ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1.f), "error: %s", status.error.c_str());
+    ImGui::Separator();
+    ImGui::TextUnformatted("PNG:");
+    for (const char* what : {"window", "hull", "section", "traces"}) {
+      ImGui::SameLine();
+      if (ImGui::SmallButton(what)) req.export_png = what;
+    }
+    ImGui::SameLine();
+    ImGui::BeginDisabled(snap == nullptr);
+    if (ImGui::SmallButton("traces CSV")) req.export_csv = true;
+    ImGui::EndDisabled();
+    if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
+  }
+  ImGui::End();
+}
+
+void WorkbenchUi::drawCasePanel(const RunStatus& status) {
+  placeWindow(rects_.kase);
+  if (ImGui::Begin("Case###Case", nullptr, kPanel)) {
+    if (case_ == nullptr) {
+      ImGui::TextDisabled("no case");
+      ImGui::End();
+      return;
+    }
+    cases::ParamTable& table = case_->table();
+    const bool locked = status.state == cases::RunState::Running || status.state == cases::RunState::Paused;
+    ImGui::Text("%s case%s", case_->kind().c_str(), case_->kind() == "synthetic" ? " (test double)" : "");
+    char path[512];
+    std::snprintf(path, sizeof path, "%s", case_path.c_str());
+    ImGui::SetNextItemWidth(std::max(80.f, ImGui::GetContentRegionAvail().x - 110.f * fonts_.scale));
+    if (ImGui::InputText("##casepath", path, sizeof path)) case_path = path;
+    ImGui::SameLine();
+    ImGui::BeginDisabled(locked);
+    if (ImGui::SmallButton("Load")) {
+      try {
+        table.loadFile(case_path);
+        message_ = "loaded " + case_path;
+      } catch (const std::exception& e) {
+        message_ = e.what();
+      }
+    }
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Save")) {
+      std::ofstream out(case_path);
+      out << table.toToml();
+      message_ = out ? "saved " + case_path : "cannot write " + case_path;
+    }
+    ImGui::BeginDisabled(locked);
+    if (ImGui::BeginTable("params", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingStretchProp)) {
+      ImGui::TableSetupColumn("key", ImGuiTableColumnFlags_WidthStretch, 1.2f);
+      ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch, 1.0f);
+      ImGui::TableSetupColumn("unit", ImGuiTableColumnFlags_WidthFixed, 34.f * fonts_.scale);
+      for (cases::Param& p : table.params()) {
+        ImGui::TableNextRow();
+        ImGui::TableSetColumnIndex(0);
+        ImGui::TextUnformatted(p.key.c_str());
+        if (ImGui::IsItemHovered() && !p.help.empty()) ImGui::SetTooltip("%s", p.help.c_str());
+        ImGui::TableSetColumnIndex(1);
+        ImGui::PushID(p.key.c_str());
+        ImGui::SetNextItemWidth(-1.f);
+        auto clampNum = [&p](double v) {
+          if (p.min) v = std::max(v, *p.min);
+          if (p.max) v = std::min(v, *p.max);
+          return v;
+        };
+        bool changed = false;
+        if (auto* b = std::get_if<bool*>(&p.target)) {
+          changed = ImGui::Checkbox("##v", *b);
+        } else if (auto* i = std::get_if<int*>(&p.target)) {
+          int v = **i;
+          if (ImGui::InputInt("##v", &v, 0, 0)) **i = static_cast<int>(clampNum(v)), changed = true;
+        } else if (auto* d = std::get_if<double*>(&p.target)) {
+          double v = **d;
+          if (ImGui::InputDouble("##v", &v, 0, 0, "%.6g")) **d = clampNum(v), changed = true;
+        } else if (auto* o = std::get_if<std::optional<double>*>(&p.target)) {
+          bool on = (*o)->has_value();
+          if (ImGui::Checkbox("##on", &on)) {
+            if (on) **o = clampNum(p.min.value_or(0.0));
+            else (*o)->reset();
+            changed = true;
+          }
+          if ((*o)->has_value()) {
+            ImGui::SameLine();
+            ImGui::SetNextItemWidth(-1.f);
+            double v = ***o;
+            if (ImGui::InputDouble("##v", &v, 0, 0, "%.6g")) **o = clampNum(v), changed = true;
+          }
+        } else if (auto* str = std::get_if<std::string*>(&p.target)) {
+          if (!p.choices.empty()) {
+            if (ImGui::BeginCombo("##v", (*str)->c_str())) {
+              for (const std::string& c : p.choices)
+                if (ImGui::Selectable(c.c_str(), c == **str)) **str = c, changed = true;
+              ImGui::EndCombo();
+            }
+          } else {
+            char buf[512];
+            std::snprintf(buf, sizeof buf, "%s", (*str)->c_str());
+            if (ImGui::InputText("##v", buf, sizeof buf)) **str = buf, changed = true;
+          }
+        } else {  // lists: edited as TOML text, checked by the table on Enter
+          char buf[512];
+          std::snprintf(buf, sizeof buf, "%s", p.valueText().c_str());
+          if (ImGui::InputText("##v", buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue)) {
+            try {
+              table.setFromText(p.key, buf, "gui");
+            } catch (const std::exception& e) {
+              message_ = e.what();
+            }
+          }
+        }
+        if (changed) p.origin = "gui";
+        ImGui::PopID();
+        ImGui::TableSetColumnIndex(2);
+        ImGui::TextDisabled("%s", p.unit.c_str());
+      }
+      ImGui::EndTable();
+    }
+    ImGui::EndDisabled();
+  }
+  ImGui::End();
+}
+
+void WorkbenchUi::drawSectionPanel(const cases::RunSnapshot* snap) {
+  placeWindow(rects_.section);
+  if (ImGui::Begin("Section flow  \xC2\xB7  seen from ahead, +y (port) to the right###Section", nullptr,
+                   kPanel | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
+    const int n = snap != nullptr ? static_cast<int>(snap->stations.size()) : 0;
+    ImGui::SetNextItemWidth(190.f * fonts_.scale);
+    char current[64] = "none";
+    if (n > 0) {
+      const auto& st = snap->stations[static_cast<std::size_t>(station_)];
+      std::snprintf(current, sizeof current, "St %ld  x = %.2f m", st.id, st.x);
+    }
+    if (ImGui::BeginCombo("station", current)) {
+      for (int i = 0; i < n; ++i) {
+        const auto& st = snap->stations[static_cast<std::size_t>(i)];
+        char item[64];
+        std::snprintf(item, sizeof item, "St %ld  x = %.2f m", st.id, st.x);
+        if (ImGui::Selectable(item, i == station_)) station_ = i;
+      }
+      ImGui::EndCombo();
+    }
+    ImGui::SameLine();
+    ImGui::Checkbox("contours", &showContours_);
+    ImGui::SameLine();
+    ImGui::Checkbox("blobs", &showBlobs_);
+    ImGui::SameLine();
+    ImGui::Checkbox("auto range", &autoRange_);
+    ImGui::SameLine();
+    ImGui::BeginDisabled(autoRange_);
+    ImGui::SetNextItemWidth(90.f * fonts_.scale);
+    ImGui::DragFloat("range", &vmax_, 0.01f * std::max(vmax_, 1e-3f), 1e-4f, 1e5f, "%.3g");
+    ImGui::EndDisabled();
+
+    const ImVec2 p0 = ImGui::GetCursorScreenPos();
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const ImVec2 p1(p0.x + std::max(60.f, avail.x), p0.y + std::max(60.f, avail.y));
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    if (n > 0) {
+      if (snap != cachedSnap_ || snap->step != cachedStep_ || station_ != cachedStation_) {
+        const auto& st = snap->stations[static_cast<std::size_t>(station_)];
+        cachedFigure_ = sectionFigure(st, snap->hull_beam, snap->draft, 160, 100);
+        cachedSnap_ = snap;
+        cachedStep_ = snap->step;
+        cachedStation_ = station_;
+      }
+      render::SectionFlowFigure& f = cachedFigure_;
+      f.show_blobs = showBlobs_;
+      f.show_contours = showContours_;
+      if (autoRange_) {
+        f.levels.vmax = render::symmetricRange(f.omega.v, 1e-3f);
+        vmax_ = f.levels.vmax;
+      } else {
+        f.levels.vmax = std::max(vmax_, 1e-6f);
+      }
+      f.levels.bands = bands_;
+      render::drawSectionFlow(dl, p0, p1, f, fonts_);
+    } else {
+      render::drawPlotAxes(dl, p0, p1, "no station yet", "y [m]", "z [m]", -1, 1, -1, 1, fonts_, true);
+    }
+    ImGui::Dummy(ImVec2(p1.x - p0.x, p1.y - p0.y));
+  }
+  ImGui::End();
+}
+
+void WorkbenchUi::drawTracesPanel(const cases::RunSnapshot* snap) {
+  placeWindow(rects_.traces);
+  if (ImGui::Begin("Traces###Traces", nullptr, kPanel | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
+    ImGui::Checkbox("experiment", &showOverlay_);
+    ImGui::SameLine();
+    char path[512];
+    std::snprintf(path, sizeof path, "%s", overlay_path.c_str());
+    ImGui::SetNextItemWidth(std::max(80.f, ImGui::GetContentRegionAvail().x - 250.f * fonts_.scale));
+    if (ImGui::InputText("##overlay", path, sizeof path)) overlay_path = path;
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Load CSV")) {
+      try {
+        setOverlay(loadTraceCsv(overlay_path));
+        message_ = "overlay: " + overlay_path;
+      } catch (const std::exception& e) {
+        message_ = e.what();
+      }
+    }
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Fit")) {
+      time_.autofit = true;
+      for (auto& y : traceY_) y.autofit = true;
+    }
+
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(70.f * fonts_.scale);
+    ImGui::DragFloat("shift [s]", &overlayShift_, 0.01f, -1e4f, 1e4f, "%.2f");
+
+    cases::TraceLog empty;
+    std::array<render::LinePlot, 4> plots = tracePlots(snap != nullptr ? snap->trace : empty);
+    // The time axis follows the run (all four share it); the experiment does not stretch it.
+    if (time_.autofit) {
+      double x0 = 0, x1 = 1, y0 = 0, y1 = 0;
+      if (render::seriesRange(plots[0].series, 0, 0, false, x0, x1, y0, y1)) time_.lo = x0, time_.hi = x1;
+      else time_.lo = 0, time_.hi = 1;
+      if (snap != nullptr && snap->t_end > time_.lo) time_.hi = std::max(time_.hi, snap->t_end);
+    }
+    if (showOverlay_ && !overlay_.t.empty()) {
+      render::PlotSeries o;
+      o.label = overlay_.label;
+      o.x = overlay_.t;
+      for (float& t : o.x) t += overlayShift_;
+      o.y = overlay_.roll_deg;
+      o.colour = render::Rgba{0.15f, 0.15f, 0.18f, 0.9f};
+      o.width = 1.3f;
+      o.dashed = true;
+      plots[0].series.push_back(std::move(o));
+    }
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const float spacing = ImGui::GetStyle().ItemSpacing.y;
+    const float lastExtra = std::round(ImGui::GetFontSize() * 0.9f) + 6.f * fonts_.scale;  // the bottom plot's time labels
+    const float h = std::floor((avail.y - 3.f * spacing - lastExtra) / 4.f);
+    for (int k = 0; k < 4; ++k) {
+      render::PlotAxisView x = time_;
+      x.autofit = false;
+      const std::string id = "##trace" + std::to_string(k);
+      if (render::plotWidget(id.c_str(), ImVec2(avail.x, h + (k == 3 ? lastExtra : 0.f)), plots[static_cast<std::size_t>(k)], x,
+                             traceY_[static_cast<std::size_t>(k)], fonts_)) {
+        if (traceY_[static_cast<std::size_t>(k)].autofit) time_.autofit = true;  // double click: fit all
+        else time_.lo = x.lo, time_.hi = x.hi, time_.autofit = false;
+      }
+    }
+  }
+  ImGui::End();
+}
+
+void WorkbenchUi::setOverlay(TraceOverlay overlay) {
+  overlay_ = std::move(overlay);
+  // A decay record starts before the release: put its largest heel at t = 0, where the run starts.
+  std::size_t peak = 0;
+  for (std::size_t i = 0; i < overlay_.roll_deg.size(); ++i)
+    if (std::abs(overlay_.roll_deg[i]) > std::abs(overlay_.roll_deg[peak])) peak = i;
+  overlayShift_ = overlay_.t.empty() ? 0.f : -overlay_.t[peak];
+}
+
+render::Image cropImage(const render::Image& image, const render::RectF& rect, float scale) {
+  const int x0 = std::clamp(static_cast<int>(std::lround(rect.x * scale)), 0, image.width);
+  const int y0 = std::clamp(static_cast<int>(std::lround(rect.y * scale)), 0, image.height);
+  const int x1 = std::clamp(static_cast<int>(std::lround((rect.x + rect.w) * scale)), x0, image.width);
+  const int y1 = std::clamp(static_cast<int>(std::lround((rect.y + rect.h) * scale)), y0, image.height);
+  render::Image out(x1 - x0, y1 - y0);
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) out.set(x - x0, y - y0, image.at(x, y));
+  return out;
+}
+
+void writeTracesCsv(const cases::TraceLog& trace, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path, "cannot write");
+  out << "t,sway,heave,roll_deg,pitch_deg\n";
+  for (std::size_t i = 0; i < trace.size(); ++i) {
+    const cases::TraceSample& s = trace[i];
+    out << s.t << ',' << s.position[0] << ',' << s.position[1] << ',' << s.position[2] * kDeg << ','
+        << s.position[3] * kDeg << '\n';
+  }
+}
+
+}  // namespace ssfsrvm::workbench

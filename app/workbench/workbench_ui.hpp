@@ -1,0 +1,119 @@
+#pragma once
+// The run workbench's panels: hull (3-D view with the active stations), run controls, case
+// (generated from the case's ParamTable), section flow (vorticity contours, body, free
+// surface, blobs) and traces (roll, heave, sway, pitch against time, experiment overlay).
+// One drawing code for the GLFW window and the off-screen (headless) renderer: it reads a
+// RunSnapshot it is handed and never touches the simulation; what the user asks for comes
+// back as UiRequests for the caller to apply (through the Runner in the window).
+#include "app/workbench/camera_controller.hpp"
+#include "app/workbench/run_case.hpp"
+#include "render/contour.hpp"
+#include "render/figure_renderer.hpp"
+#include "render/image.hpp"
+#include "render/plot.hpp"
+#include "solver/cases/run_snapshot.hpp"
+#include "solver/cases/runner.hpp"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace ssfsrvm::workbench {
+
+/// An experimental record for the roll plot.
+struct TraceOverlay {
+  std::string label;
+  std::vector<float> t, roll_deg;
+};
+
+/// Reads a CSV with a header row: time from "time" or "t" (s), roll from "phi" (rad, as the
+/// SSPA KVLCC2 records) or "roll_deg" / "roll" (deg). Throws InputError naming file and line.
+TraceOverlay loadTraceCsv(const std::string& path);
+
+struct PanelRects {
+  render::RectF hull, run, kase, section, traces;
+};
+
+/// Fixed layout for a W x H display (UI units) at UI scale `s`.
+PanelRects computeWorkbenchLayout(float W, float H, float s);
+
+struct RunStatus {
+  cases::RunState state = cases::RunState::Idle;
+  std::string error;
+};
+
+struct UiRequests {
+  bool start = false, pause = false, resume = false, stop = false;
+  std::string export_png;  // "", "window", "hull", "section", "traces"
+  bool export_csv = false;
+};
+
+/// The traces of a snapshot as plot series (time in s; roll and pitch in deg, sway and heave in m).
+std::array<render::LinePlot, 4> tracePlots(const cases::TraceLog& trace);
+
+/// The flow of one station as the section view draws it, with the vorticity on a grid.
+render::SectionFlowFigure sectionFigure(const section::StationView& v, double beam, double draft, int ny, int nz);
+
+class WorkbenchUi {
+ public:
+  /// Needs a current GL context; `gl` must outlive the UI. `runCase` may be null (no case panel).
+  WorkbenchUi(const render::GlApi& gl, render::UiFonts fonts, render::HullFigure hull, RunCase* runCase,
+              int msaaSamples = 4);
+
+  /// Draws backdrop, 3-D view and panels; call between ImGui::NewFrame and ImGui::Render.
+  /// `snap` may be null (nothing run yet).
+  UiRequests draw(const cases::RunSnapshot* snap, const RunStatus& status, int fbWidth, int fbHeight);
+
+  [[nodiscard]] const PanelRects& rects() const { return rects_; }
+  /// The experiment for the roll plot, shifted so its largest heel is at t = 0.
+  void setOverlay(TraceOverlay overlay);
+  void setMessage(std::string m) { message_ = std::move(m); }
+  /// false: mouse input does not move the camera (tests, headless).
+  bool camera_input = true;
+  /// Case file shown in the case panel (load / save).
+  std::string case_path;
+  /// Experiment CSV path shown in the traces panel.
+  std::string overlay_path;
+
+ private:
+  void drawHullPanel(const cases::RunSnapshot* snap, int fbWidth, int fbHeight);
+  void drawRunPanel(const cases::RunSnapshot* snap, const RunStatus& status, UiRequests& req);
+  void drawCasePanel(const RunStatus& status);
+  void drawSectionPanel(const cases::RunSnapshot* snap);
+  void drawTracesPanel(const cases::RunSnapshot* snap);
+  void updateActiveStations(const cases::RunSnapshot* snap);
+
+  render::UiFonts fonts_;
+  render::FigureRenderer figureRenderer_;
+  render::HullFigure baseHull_, hull_;
+  std::vector<double> shownStations_;
+  int shownPick_ = -1;
+  render::ViewState view_;
+  CameraController camera_;
+  RunCase* case_;
+  PanelRects rects_;
+  std::string message_;
+  TraceOverlay overlay_;
+  bool showOverlay_ = true;
+  float overlayShift_ = 0.f;  // s added to the experiment's time
+  // Section view.
+  int station_ = 0;
+  bool showBlobs_ = true, showContours_ = true, autoRange_ = true;
+  int bands_ = 11;
+  float vmax_ = 1.f;
+  const cases::RunSnapshot* cachedSnap_ = nullptr;
+  long cachedStep_ = -1;
+  int cachedStation_ = -1;
+  render::SectionFlowFigure cachedFigure_;
+  // Traces.
+  render::PlotAxisView time_;
+  std::array<render::PlotAxisView, 4> traceY_;
+};
+
+/// The part of `image` inside `rect` (display units times `scale` pixels per unit).
+render::Image cropImage(const render::Image& image, const render::RectF& rect, float scale = 1.f);
+
+/// Writes the traces as CSV: t, sway, heave, roll_deg, pitch_deg.
+void writeTracesCsv(const cases::TraceLog& trace, const std::string& path);
+
+}  // namespace ssfsrvm::workbench

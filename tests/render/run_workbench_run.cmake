@@ -1,0 +1,43 @@
+# ctest driver: the run workbench under Xvfb runs a short synthetic case, saves a screenshot once
+# the run has finished, and quits (exit 0: closed cleanly, worker joined). The screenshot must not
+# be blank and must show each panel's typical colours; the same run rendered --headless (OSMesa)
+# must give the same pixels outside the run panel (its steps/s and ETA are wall-clock values).
+# Variables: XVFB_RUN, WORKBENCH, CHECKER, COMPARE, OUTDIR.
+file(REMOVE_RECURSE "${OUTDIR}")
+file(MAKE_DIRECTORY "${OUTDIR}")
+set(case_args --synthetic --case-set synthetic.t_end=1 --case-set synthetic.step_delay_ms=1)
+execute_process(
+  COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x800x24" "${WORKBENCH}" ${case_args}
+          --autostart --until-finished --frames 3 --no-input --screenshot "${OUTDIR}/window.png"
+  RESULT_VARIABLE rc TIMEOUT 90)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ssfsrvm-workbench under xvfb-run failed: ${rc}")
+endif()
+# Layout at 1280x800, scale 1 (computeWorkbenchLayout): hull 8,8 512x320; run 8,336 512x200;
+# case 8,544 512x248; section 528,8 744x400; traces 528,416 744x376.
+execute_process(COMMAND "${CHECKER}" "${OUTDIR}/window.png" --width 1280 --height 800 --min-fraction 0.3
+    --has 528,8,744,400,150,10,30    # section: positive blobs (red)
+    --has 528,8,744,400,20,40,150    # section: negative blobs (blue)
+    --has 528,416,744,376,204,51,26  # traces: the roll curve
+    --has 8,8,512,320,26,102,115     # hull: station plane outlines
+    --has 8,336,512,200,230,179,0    # run: the full progress bar
+  RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "screenshot check failed: ${rc}")
+endif()
+execute_process(COMMAND "${WORKBENCH}" ${case_args} --headless --every 0.5 --out "${OUTDIR}/headless"
+  RESULT_VARIABLE rc TIMEOUT 90)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ssfsrvm-workbench --headless failed: ${rc}")
+endif()
+foreach(f frame_00000.png frame_00002.png section_00002.png traces_00002.png final.png traces.csv)
+  if(NOT EXISTS "${OUTDIR}/headless/${f}")
+    message(FATAL_ERROR "--headless did not write ${f}")
+  endif()
+endforeach()
+execute_process(COMMAND "${COMPARE}" "${OUTDIR}/window.png" "${OUTDIR}/headless/final.png"
+    --tolerance 8 --max-fraction 0.002 --ignore 8,336,512,200
+  RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "window and headless pictures differ")
+endif()
