@@ -2,6 +2,8 @@
 # Runs the libFuzzer targets for a given time each and keeps what they find.
 #   scripts/fuzz.sh [SECONDS] [case_file|mesh ...]     (default: 600 s, both targets)
 # Builds the `fuzz` preset (clang, ASan + UBSan). New corpus entries go to build/fuzz/corpus/<target>;
+# The preset adds -Wno-pass-failed: under ASan clang cannot vectorise the `omp simd` loops of solver/fast,
+# which is expected there and no reason to stop a fuzz build.
 # Leak detection is off: libassimp leaks on some malformed files, which is not ours to fix.
 # A crash input is written to build/fuzz/crash-*: copy it into tests/fuzz/corpus/<target>/ once fixed,
 # and the ctest replay keeps it as a regression test.
