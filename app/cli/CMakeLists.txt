@@ -14,5 +14,6 @@ add_executable(ssfsrvm
   section_command.cpp
   analyze_command.cpp
   ikeda_command.cpp
+  run_command.cpp
 )
 target_link_libraries(ssfsrvm PRIVATE ssfsrvm_app_common ssfsrvm_render_offscreen ssfsrvm_warnings)

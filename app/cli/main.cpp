@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Help for every command");
   ssfsrvm::app::Runner run;
+  ssfsrvm::app::addRunCommand(app, run);
   ssfsrvm::app::addReportCommand(app, run);
   ssfsrvm::app::addHydrostaticsCommand(app, run);
   ssfsrvm::app::addSliceCommand(app, run);

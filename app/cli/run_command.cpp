@@ -1,0 +1,99 @@
+// `ssfsrvm run CASE.toml --out DIR`: a ship run (solver/cases/ship_case.hpp) on the worker-thread
+// runner, the same code the GUI runs. Writes DIR/traces.csv as it goes (flushed every line) and
+// DIR/summary.json at the end; SIGTERM or Ctrl-C stop it after the step under way and still write
+// the summary (status "stopped"). Progress with ETA on stderr.
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <fmt/format.h>
+#include <iostream>
+#include <thread>
+#include <unistd.h>
+
+#include "app/cli/commands.hpp"
+#include "solver/cases/runner.hpp"
+#include "solver/cases/ship_case.hpp"
+#include "solver/common/error.hpp"
+
+namespace ssfsrvm::app {
+
+namespace {
+
+std::atomic<int> g_signal{0};
+extern "C" void onSignal(int s) { g_signal = s; }
+
+struct RunCliOptions {
+  cases::ShipCase ship;
+  cases::ParamTable table;
+  std::string out;
+  bool quiet = false, print_template = false;
+};
+
+}  // namespace
+
+void addRunCommand(CLI::App& app, Runner& run) {
+  auto* cmd = app.add_subcommand(
+      "run", "Free roll (sway-heave-roll-pitch) of a hull through earth-fixed station planes: traces.csv, summary.json");
+  static RunCliOptions o;
+  cases::declareShipCase(o.table, o.ship);
+  // The file first, --set after it: option callbacks run in the order they are declared.
+  cmd->add_option_function<std::string>(
+      "case", [](const std::string& file) { o.table.loadFile(file); },
+      "Case file (TOML): [hull] [condition] [fluid] [bilge_keel] [stations] [motion] [initial] [numerics] [output]");
+  cmd->add_option_function<std::vector<std::string>>(
+      "--set",
+      [](const std::vector<std::string>& items) {
+        for (const auto& s : items) o.table.assign(s);
+      },
+      "Override any key: --set key=value (e.g. numerics.t_end=20). Repeatable");
+  cmd->add_option("--out", o.out, "Output directory (created)");
+  cmd->add_flag("--quiet", o.quiet, "No progress line");
+  cmd->add_flag("--template", o.print_template, "Print every key of a run case (documented TOML) and exit");
+  run = [] {
+    if (o.print_template) {
+      std::cout << o.table.toToml();
+      return 0;
+    }
+    if (o.out.empty()) throw InputError("--out", "give the output directory");
+    cases::recordParameters(o.table, o.ship);
+    auto sim = cases::makeShipRun(o.ship, o.out);  // InputErrors surface here, before the worker starts
+    std::signal(SIGTERM, onSignal);
+    std::signal(SIGINT, onSignal);
+    const bool tty = isatty(2) != 0;
+    int code = 0;
+    {
+      cases::Runner<cases::RunSnapshot> runner;
+      runner.start(std::move(sim));
+      auto last = std::chrono::steady_clock::now() - std::chrono::hours(1);
+      while (true) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        const auto state = runner.state();
+        const bool done = state == cases::RunState::Finished || state == cases::RunState::Failed;
+        if (g_signal != 0) {
+          runner.stop();
+          std::cerr << (tty ? "\n" : "") << fmt::format("ssfsrvm: stopped by signal {}; traces kept up to the last step\n",
+                                                        g_signal.load());
+          code = 128 + g_signal;
+          break;
+        }
+        const auto now = std::chrono::steady_clock::now();
+        if (!o.quiet && (done || now - last > std::chrono::seconds(tty ? 1 : 10))) {
+          last = now;
+          if (auto s = runner.latest()) std::cerr << s->status << (tty ? "\r" : "\n") << std::flush;
+        }
+        if (done) {
+          if (tty && !o.quiet) std::cerr << "\n";
+          if (state == cases::RunState::Failed) {
+            std::cerr << "ssfsrvm: the run failed: " << runner.error() << "\n";
+            code = 1;
+          }
+          break;
+        }
+      }
+    }  // the runner and the run go here: the summary is written
+    std::cout << fmt::format("wrote {0}/traces.csv and {0}/summary.json\n", o.out);
+    return code;
+  };
+}
+
+}  // namespace ssfsrvm::app
