@@ -1,5 +1,6 @@
 #include "solver/analysis/roll_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -16,7 +17,9 @@ RollTrace predictDecay(const RollModel& m, double phi0, double t_end, double dt)
   auto acc = [&](double x, double v) { return -(m.b1 * v + m.b2 * v * std::abs(v) + m.stiffness * x) / m.inertia; };
   RollTrace r;
   double x = phi0, v = 0;
-  const int sub = 8;
+  // RK4 sub-steps of at most T0 / 2500: the truncation error is then far below any analyser's noise.
+  const double t0 = 2 * M_PI * std::sqrt(m.inertia / m.stiffness);
+  const int sub = std::max(1, static_cast<int>(std::ceil(dt / (t0 / 2500))));
   const double h = dt / sub;
   const auto n = static_cast<long>(std::floor(t_end / dt + 1e-9));
   for (long k = 0; k <= n; ++k) {

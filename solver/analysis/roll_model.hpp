@@ -18,7 +18,7 @@ struct RollTrace {
   std::vector<double> t, phi, rate;  // s, rad, rad/s
 };
 
-// Release from phi0 at rest; samples every dt (RK4 with dt / 8 sub-steps) up to t_end.
+// Release from phi0 at rest; samples every dt up to t_end (RK4, sub-steps of at most T0 / 2500).
 RollTrace predictDecay(const RollModel& m, double phi0, double t_end, double dt);
 
 }  // namespace ssfsrvm::analysis
