@@ -12,6 +12,7 @@
 #include "app/cli/hull_options.hpp"
 #include "solver/common/error.hpp"
 #include "solver/section/forced_motion.hpp"
+#include "solver/section/vortex/cylinder.hpp"
 
 namespace ssfsrvm::app {
 
@@ -272,6 +273,60 @@ void addSectionCommand(CLI::App& app, Runner& run) {
                        k == 2 ? "deg" : "m");
           else
             fmt::print("{:5} period: no oscillation in the record\n", names[k]);
+      }
+      return 0;
+    };
+  });
+
+  // ---- cylinder
+  auto* cc = sec->add_subcommand(
+      "cylinder",
+      "Impulsively started circular cylinder (Koumoutsakos & Leonard 1995) by the random vortex method: R = 1 m, "
+      "U = 1 m/s, nu = 2 U R / Re, no free surface (circle theorem for the irrotational part, Kelvin kept by the "
+      "creation); drag from the fluid impulse, ensemble over seeds. T = U t / R, Cd = D / (rho U^2 R).");
+  static section::vortex::CylinderSpec cs;
+  static bool cjson = false;
+  cc->add_option("--re", cs.re, "Reynolds number on the diameter")->required();
+  cc->add_option("--t-end", cs.t_end, "End of the run in T = U t / R")->capture_default_str();
+  cc->add_option("--seeds", cs.seeds, "Ensemble size (seeds first-seed, first-seed + 1, ...)")->capture_default_str();
+  cc->add_option("--first-seed", cs.first_seed, "First seed")->capture_default_str();
+  cc->add_option("--panels", cs.panels, "Creation panels on the wall (even; 0: default 256)")->capture_default_str();
+  cc->add_option("--dt", cs.dt, "Time step in T (0: default 0.02)")->capture_default_str();
+  cc->add_option("--core", cs.core, "Blob core radius in R (0: the panel length)")->capture_default_str();
+  cc->add_option("--window", cs.window, "Width in T of the central difference of the impulse")->capture_default_str();
+  cc->add_option("--t-step", cs.t_step, "Output grid step in T")->capture_default_str();
+  cc->add_flag("--json", cjson, "Print JSON (T, cd_mean, cd_std, parameters, circulation budget)");
+  cc->callback([&run] {
+    run = [] {
+      if (cs.panels != 0 && (cs.panels < 8 || cs.panels % 2))
+        throw InputError("--panels", fmt::format("must be even and at least 8 (or 0), got {}", cs.panels));
+      if (cs.dt < 0) throw InputError("--dt", fmt::format("must be positive (or 0), got {}", cs.dt));
+      if (cs.core < 0) throw InputError("--core", fmt::format("must be positive (or 0), got {}", cs.core));
+      if (!(cs.t_step > 0)) throw InputError("--t-step", fmt::format("must be positive, got {}", cs.t_step));
+      if (!(cs.window > 0)) throw InputError("--window", fmt::format("must be positive, got {}", cs.window));
+      const section::vortex::CylinderResult r = section::vortex::runImpulsiveCylinder(cs);
+      if (cjson) {
+        nlohmann::json j;
+        j["re"] = cs.re;
+        j["T"] = r.T;
+        j["cd_mean"] = r.cd_mean;
+        j["cd_std"] = r.cd_std;
+        j["seeds"] = cs.seeds;
+        j["panels"] = r.panels;
+        j["dt"] = r.dt;
+        j["core"] = r.core;
+        j["nu"] = r.nu;
+        j["blobs_end"] = r.blobs_end;
+        j["circulation_residual"] = r.budget_residual;
+        j["circulation_created_abs"] = r.created_abs;
+        j["seconds"] = r.seconds;
+        std::cout << j.dump(2) << "\n";
+      } else {
+        fmt::print("impulsive cylinder Re {}: {} seeds, {} panels, dt {} R/U, core {:.4g} R, {} blobs at the end, "
+                   "circulation residual {:.2g} m^2/s, {:.1f} s\n",
+                   cs.re, cs.seeds, r.panels, r.dt, r.core, r.blobs_end, r.budget_residual, r.seconds);
+        fmt::print("{:>6} {:>9} {:>9}\n", "T", "cd_mean", "cd_std");
+        for (std::size_t i = 0; i < r.T.size(); ++i) fmt::print("{:6.2f} {:9.4f} {:9.4f}\n", r.T[i], r.cd_mean[i], r.cd_std[i]);
       }
       return 0;
     };

@@ -38,3 +38,19 @@ expect_bad(section_bad_amplitude "--amplitude: must be positive" section forced 
 expect_bad(section_bilge "--bilge-radius" section forced --shape rectangle --beam 2 --draft 1 --bilge-radius 1.5 --amplitude 0.01 --period 2)
 expect_bad(section_decay_no_kg "--kg: give the height of G" section decay --shape circle --gyradius 0.3)
 expect_bad(section_decay_unstable "--kg: the section is unstable" section decay --shape rectangle --beam 0.5 --draft 1 --kg 1.5 --gyradius 0.3)
+
+# `section cylinder`: a very short, coarse run checks the interface (the numbers: test_solver_section_vortex_validation).
+execute_process(COMMAND ${EXE} section cylinder --re 550 --t-end 1 --seeds 1 --panels 64 --dt 0.05 --t-step 0.5 --json
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(SEND_ERROR "section cylinder: exit code ${rc}: ${err}")
+else()
+  foreach(key T cd_mean cd_std panels dt core circulation_residual)
+    string(JSON v ERROR_VARIABLE jerr GET "${out}" ${key})
+    if(jerr)
+      message(SEND_ERROR "section cylinder --json: no key ${key}: ${jerr}")
+    endif()
+  endforeach()
+endif()
+expect_bad(section_cylinder_panels "--panels: must be even" section cylinder --re 550 --panels 33)
+expect_bad(section_cylinder_re "--re: must be positive" section cylinder --re -5)

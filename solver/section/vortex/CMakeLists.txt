@@ -1,0 +1,6 @@
+target_sources(ssfsrvm_solver PRIVATE
+  random_walk.cpp
+  blob_cloud.cpp
+  mapped_rvm.cpp
+  cylinder.cpp
+)

@@ -1,0 +1,63 @@
+#include "solver/section/vortex/cylinder.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "solver/common/error.hpp"
+
+namespace ssfsrvm::section::vortex {
+
+CylinderResult runImpulsiveCylinder(const CylinderSpec& c) {
+  if (!(c.re > 0)) throw InputError("--re", fmt::format("must be positive ({})", c.re));
+  if (!(c.t_end > c.window)) throw InputError("--t-end", fmt::format("must exceed the window {} ({})", c.window, c.t_end));
+  if (c.seeds < 1) throw InputError("--seeds", fmt::format("must be >= 1 ({})", c.seeds));
+  const auto start = std::chrono::steady_clock::now();
+  CylinderResult r;
+  r.nu = 2.0 / c.re;
+  // Defaults: dt from the diffusion length sqrt(2 nu dt) = 0.6 of the panel length ... see README.
+  r.panels = c.panels > 0 ? c.panels : 256;
+  r.dt = c.dt > 0 ? c.dt : 0.02;
+  MappedRvmSpec s;
+  s.radius = 1;
+  s.panels = r.panels;
+  s.nu = r.nu;
+  s.dt = r.dt;
+  s.core = c.core;
+  const int steps = static_cast<int>(std::lround(c.t_end / r.dt));
+  const int half = std::max(1, static_cast<int>(std::lround(0.5 * c.window / r.dt)));
+  for (double T = c.t_step; T + half * r.dt <= c.t_end + 1e-9; T += c.t_step) r.T.push_back(T);
+  std::vector<std::vector<double>> cd(r.T.size());
+  double blobs = 0;
+  for (int k = 0; k < c.seeds; ++k) {
+    s.seed = c.first_seed + static_cast<std::uint64_t>(k);
+    MappedRvm m(s);
+    r.core = m.core();
+    std::vector<double> ix{0.0};
+    for (int n = 0; n < steps; ++n) {
+      m.step(cplx(-1, 0), cplx(-1, 0));
+      ix.push_back(m.impulse().real());
+    }
+    for (std::size_t g = 0; g < r.T.size(); ++g) {
+      const int n = static_cast<int>(std::lround(r.T[g] / r.dt));
+      const int a = std::max(0, n - half), b = std::min(steps, n + half);
+      cd[g].push_back(-(ix[static_cast<std::size_t>(b)] - ix[static_cast<std::size_t>(a)]) / ((b - a) * r.dt));
+    }
+    blobs += static_cast<double>(m.size());
+    r.budget_residual = std::max(r.budget_residual, std::abs(m.budget().residual()));
+    if (k == 0) r.created_abs = m.budget().created_abs;
+  }
+  for (auto& v : cd) {
+    double mean = 0, var = 0;
+    for (double x : v) mean += x;
+    mean /= static_cast<double>(v.size());
+    for (double x : v) var += (x - mean) * (x - mean);
+    r.cd_mean.push_back(mean);
+    r.cd_std.push_back(v.size() > 1 ? std::sqrt(var / static_cast<double>(v.size() - 1)) : 0.0);
+  }
+  r.blobs_end = static_cast<std::size_t>(blobs / c.seeds);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace ssfsrvm::section::vortex

@@ -1,0 +1,38 @@
+#pragma once
+// The impulsively started circular cylinder (Koumoutsakos & Leonard 1995) by the random vortex
+// method of mapped_rvm.hpp: radius R = 1 m, speed U = 1 m/s from t = 0, nu = 2 U R / Re (Re on the
+// diameter), no free surface; the irrotational part by the circle theorem. T = U t / R.
+// Drag from the vortex impulse, Cd = D / (rho U^2 R) = -(dI_x/dt) / (U^2 R) (no body-volume term:
+// U is constant after t = 0), dI_x/dt by a central difference over +-window/2 in T.
+#include <cstdint>
+#include <vector>
+
+#include "solver/section/vortex/mapped_rvm.hpp"
+
+namespace ssfsrvm::section::vortex {
+
+struct CylinderSpec {
+  double re = 550;
+  double t_end = 6;       // in T
+  int seeds = 4;
+  std::uint64_t first_seed = 1;
+  int panels = 0;         // 0: from Re (see cylinder.cpp)
+  double dt = 0;          // in T; 0: from Re
+  double core = 0;        // in R; 0: the panel length
+  double window = 0.4;    // in T, for dI/dt
+  double t_step = 0.25;   // output grid in T
+};
+
+struct CylinderResult {
+  std::vector<double> T, cd_mean, cd_std;
+  int panels = 0;
+  double dt = 0, core = 0, nu = 0;
+  std::size_t blobs_end = 0;    // mean over seeds
+  double budget_residual = 0;   // largest |residual| over seeds, m^2/s
+  double created_abs = 0;       // of the first seed
+  double seconds = 0;
+};
+
+CylinderResult runImpulsiveCylinder(const CylinderSpec& spec);
+
+}  // namespace ssfsrvm::section::vortex

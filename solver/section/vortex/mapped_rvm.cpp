@@ -1,0 +1,246 @@
+#include "solver/section/vortex/mapped_rvm.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <numbers>
+#include <unordered_map>
+
+#include "solver/common/error.hpp"
+#include "solver/fast/velocity.hpp"
+
+namespace ssfsrvm::section::vortex {
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+const cplx I(0, 1);
+}  // namespace
+
+MappedRvm::MappedRvm(const MappedRvmSpec& spec) : s_(spec), R_(spec.radius), walk_(spec.seed) {
+  if (!(spec.radius > 0)) throw InputError("vortex body", fmt::format("radius must be positive ({})", spec.radius));
+  if (spec.panels < 8 || spec.panels % 2) throw InputError("vortex body", fmt::format("panels must be even and >= 8 ({})", spec.panels));
+  if (!(spec.dt > 0)) throw InputError("vortex body", fmt::format("dt must be positive ({})", spec.dt));
+  if (!(spec.nu >= 0)) throw InputError("vortex body", fmt::format("nu must be >= 0 ({})", spec.nu));
+  core_ = spec.core > 0 ? spec.core : 2 * kPi * R_ / spec.panels;
+  const int N = spec.panels;
+  const double dth = 2 * kPi / N;
+  for (int k = 0; k < N; ++k) {
+    mid_.push_back(R_ * std::exp(I * (dth * (k + 0.5))));
+    birth_.push_back((R_ + R_ * dth) * std::exp(I * (dth * (k + 0.5))));
+  }
+}
+
+double MappedRvm::zetaCore(cplx zeta) const {
+  // delta / |z'|, at most two zeta-panels next to a plate tip (where |z'| -> 0).
+  return std::min(core_ / std::max(std::abs(dmap(zeta)), 1e-12), 2 * R_ * 2 * kPi / s_.panels);
+}
+
+cplx MappedRvm::map(cplx z) const { return s_.shape == MappedShape::Circle ? z : z + R_ * R_ / z; }
+cplx MappedRvm::dmap(cplx z) const { return s_.shape == MappedShape::Circle ? cplx(1) : 1.0 - R_ * R_ / (z * z); }
+cplx MappedRvm::d2map(cplx z) const { return s_.shape == MappedShape::Circle ? cplx(0) : 2 * R_ * R_ / (z * z * z); }
+
+cplx MappedRvm::outside(cplx z) const {
+  if (s_.shape == MappedShape::Circle) return z;
+  const cplx q = std::sqrt(z * z - 4 * R_ * R_);
+  const cplx a = 0.5 * (z + q), b = 0.5 * (z - q);
+  return std::abs(a) >= std::abs(b) ? a : b;
+}
+
+cplx MappedRvm::inverse(cplx z, cplx near) const {
+  cplx zeta = z;
+  if (s_.shape == MappedShape::Plate) {
+    const cplx q = std::sqrt(z * z - 4 * R_ * R_);
+    const cplx a = 0.5 * (z + q), b = 0.5 * (z - q);
+    zeta = std::abs(a - near) <= std::abs(b - near) ? a : b;
+  }
+  if (std::abs(zeta) < R_) zeta = R_ * R_ / std::conj(zeta);  // reflection at the wall
+  return zeta;
+}
+
+double MappedRvm::bodyArea() const { return s_.shape == MappedShape::Circle ? kPi * R_ * R_ : 0.0; }
+
+std::vector<cplx> MappedRvm::positions() const {
+  std::vector<cplx> z;
+  z.reserve(zeta_.size());
+  for (cplx c : zeta_) z.push_back(map(c));
+  return z;
+}
+
+cplx MappedRvm::impulse() const {
+  // Dipole moment at infinity of the blobs and their images: z ~ zeta there, so the zeta positions.
+  double ix = 0, iy = 0;
+  for (std::size_t j = 0; j < zeta_.size(); ++j) {
+    const cplx d = zeta_[j] - R_ * R_ / std::conj(zeta_[j]);
+    ix += gamma_[j] * d.imag();
+    iy -= gamma_[j] * d.real();
+  }
+  return {ix, iy};
+}
+
+double MappedRvm::addedMass(double rho, bool normal) const {
+  // Circle: rho pi R^2 in any direction; plate (chord 4R): rho pi (2R)^2 normal to it, 0 along it.
+  if (s_.shape == MappedShape::Circle) return rho * kPi * R_ * R_;
+  return normal ? rho * kPi * 4 * R_ * R_ : 0.0;
+}
+
+void MappedRvm::velocities(cplx w_inf, const std::vector<cplx>& zeta, std::vector<cplx>& w_blobs,
+                           const std::vector<cplx>& wall, std::vector<cplx>& w_wall) const {
+  const std::size_t n = zeta.size();
+  fast::BlobSet src;
+  src.reserve(2 * n);
+  std::vector<cplx> dz(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    dz[j] = dmap(zeta[j]);
+    const double cz = zetaCore(zeta[j]);
+    const cplx im = R_ * R_ / std::conj(zeta[j]);
+    src.push_back(zeta[j].real(), zeta[j].imag(), gamma_[j], cz);
+    src.push_back(im.real(), im.imag(), -gamma_[j], cz);
+  }
+  fast::PointSet tg;
+  for (cplx c : zeta) tg.push_back(c.real(), c.imag());
+  for (cplx c : wall) tg.push_back(c.real(), c.imag());
+  fast::Velocity vel;
+  if (n > 0) {
+    fast::VelocityOptions o;
+    o.threads = 1;  // the machine is shared; the results do not depend on it
+    fast::induceVelocity(src, fast::points(tg), vel, o);
+  } else {
+    vel.assign(tg.size());
+  }
+  auto wzeta = [&](std::size_t i, cplx p) {
+    return cplx(vel.u[i], -vel.v[i]) + w_inf - std::conj(w_inf) * R_ * R_ / (p * p);
+  };
+  w_blobs.resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    cplx w = wzeta(j, zeta[j]) / dz[j];
+    if (s_.shape == MappedShape::Plate) {
+      // Routh's self-term of a vortex in a mapped plane; |z'| floored at 0.1 next to the tips,
+      // where a blob's core covers the singular point anyway.
+      cplx d = dz[j];
+      if (std::abs(d) < 0.1) d *= 0.1 / std::max(std::abs(d), 1e-12);
+      w += -gamma_[j] / (4 * kPi * I) * d2map(zeta[j]) / (d * d);
+    }
+    w_blobs[j] = w;
+  }
+  w_wall.resize(wall.size());
+  for (std::size_t k = 0; k < wall.size(); ++k) w_wall[k] = wzeta(n + k, wall[k]);
+}
+
+std::vector<cplx> MappedRvm::velocityAt(const std::vector<cplx>& z, cplx w_inf) const {
+  std::vector<cplx> zeta, wb, ww;
+  for (cplx p : z) zeta.push_back(outside(p));
+  std::vector<cplx> out;
+  velocities(w_inf, zeta_, wb, zeta, ww);
+  for (std::size_t k = 0; k < z.size(); ++k) out.push_back(ww[k] / dmap(zeta[k]));
+  return out;
+}
+
+void MappedRvm::step(cplx v0, cplx v1) {
+  const double dt = s_.dt;
+  const int N = s_.panels;
+  // 1. Creation off the wall from the slip of the present state (body frame: the wall is at rest).
+  // A row of Gaussian blobs (core delta_zeta) at height h over the wall with its images gives the
+  // wall a velocity jump of gamma erf(h / delta) (the fraction of the smeared sheet above the wall,
+  // doubled by the images): the sheet rule Gamma = u_s ds (counter-clockwise tangent, fluid outside)
+  // divided by erf(h / delta) cancels the smooth part of the slip; a second pass on the slip left
+  // (curvature, discreteness) adds to the same new blobs. (An exact collocation solve amplifies the
+  // checkerboard mode that the cores smooth out, and blew up.)
+  double existing = 0;
+  for (double g : gamma_) existing += g;
+  const std::size_t old = zeta_.size();
+  const double dth = 2 * kPi / N;
+  for (int k = 0; k < N; ++k) zeta_.push_back(birth_[static_cast<std::size_t>(k)]), gamma_.push_back(0.0);
+  std::vector<cplx> wb, ww;
+  for (int pass = 0; pass < 2; ++pass) {
+    velocities(-std::conj(v0), zeta_, wb, mid_, ww);
+    for (int k = 0; k < N; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      const double slip = (ww[kk] * (I * mid_[kk] / R_)).real();
+      const double h = std::abs(birth_[kk]) - R_;
+      gamma_[old + kk] += slip * R_ * dth / std::erf(h / zetaCore(birth_[kk]));
+    }
+  }
+  double sum = 0;
+  for (int k = 0; k < N; ++k) sum += gamma_[old + static_cast<std::size_t>(k)];
+  const double corr = (-existing - sum) / N;
+  for (int k = 0; k < N; ++k) {
+    double& g = gamma_[old + static_cast<std::size_t>(k)];
+    g += corr;
+    budget_.created += g;
+    budget_.created_abs += std::abs(g);
+  }
+  budget_.correction += std::abs(corr) * N;
+  // 2. Convection, Heun, in the physical plane.
+  const std::size_t n = zeta_.size();
+  std::vector<cplx> z0(n), zs(n), zetas(n), w1, w2, dummy;
+  velocities(-std::conj(v0), zeta_, w1, {}, dummy);
+  for (std::size_t j = 0; j < n; ++j) {
+    z0[j] = map(zeta_[j]);
+    zs[j] = z0[j] + dt * std::conj(w1[j]);
+    zetas[j] = inverse(zs[j], zeta_[j]);
+  }
+  velocities(-std::conj(v1), zetas, w2, {}, dummy);
+  for (std::size_t j = 0; j < n; ++j) {
+    const cplx zn = z0[j] + 0.5 * dt * std::conj(w1[j] + w2[j]);
+    zeta_[j] = inverse(zn, zetas[j]);
+  }
+  // 3-4. Diffusion with reflection.
+  if (s_.diffuse && s_.nu > 0) {
+    const double sig = std::sqrt(2 * s_.nu * dt);
+    for (std::size_t j = 0; j < n; ++j) {
+      double a, b;
+      walk_.normal2(a, b);
+      const cplx z = map(zeta_[j]) + sig * cplx(a, b);
+      zeta_[j] = inverse(z, zeta_[j]);
+    }
+  }
+  t_ += dt;
+  ++steps_;
+  // 5. Population control.
+  if (s_.merge_every > 0 && steps_ % s_.merge_every == 0) merge();
+  budget_.blobs_total = 0;
+  for (double g : gamma_) budget_.blobs_total += g;
+}
+
+void MappedRvm::merge() {
+  budget_.removed_last = 0;
+  const double cell = s_.merge_cell * core_;
+  struct Acc {
+    double g = 0;
+    cplx m = 0;
+  };
+  std::unordered_map<std::uint64_t, std::size_t> index;  // (cell, sign) -> slot in the merged list
+  std::vector<Acc> acc;
+  std::vector<cplx> keep_z;
+  std::vector<double> keep_g;
+  for (std::size_t j = 0; j < zeta_.size(); ++j) {
+    const cplx z = map(zeta_[j]);
+    if (std::abs(z) > s_.remove_beyond * R_) {
+      budget_.removed += gamma_[j];
+      budget_.removed_last += gamma_[j];
+      continue;
+    }
+    if (std::abs(zeta_[j]) < R_ * (1 + s_.merge_from) || gamma_[j] == 0) {
+      keep_z.push_back(zeta_[j]);
+      keep_g.push_back(gamma_[j]);
+      continue;
+    }
+    const auto ix = static_cast<std::int64_t>(std::floor(z.real() / cell)) + (1 << 20);
+    const auto iy = static_cast<std::int64_t>(std::floor(z.imag() / cell)) + (1 << 20);
+    const std::uint64_t key = (static_cast<std::uint64_t>(ix) << 22 | static_cast<std::uint64_t>(iy)) << 1 | (gamma_[j] > 0 ? 1u : 0u);
+    auto [it, fresh] = index.try_emplace(key, acc.size());
+    if (fresh) acc.push_back({});
+    acc[it->second].g += gamma_[j];
+    acc[it->second].m += gamma_[j] * z;
+  }
+  // Insertion order of the cells follows the blob order: deterministic.
+  for (const auto& a : acc) {
+    keep_g.push_back(a.g);
+    const cplx zc = a.m / a.g;
+    keep_z.push_back(outside(zc));
+  }
+  zeta_ = std::move(keep_z);
+  gamma_ = std::move(keep_g);
+}
+
+}  // namespace ssfsrvm::section::vortex

@@ -1,0 +1,121 @@
+#pragma once
+// Random vortex method around a body in an unbounded fluid whose exterior is the conformal image
+// of a circle's exterior (|zeta| >= R): the circular cylinder (z = zeta) and the flat plate
+// (Joukowski, z = zeta + R^2 / zeta, a plate on the real axis from -2R to 2R, chord 4R).
+// The irrotational part comes from the circle theorem in the zeta plane (Milne-Thomson): every
+// blob has an image of opposite circulation at R^2 / conj(zeta); no vortex at the centre, so the
+// body's bound circulation is minus the blobs' total (Kelvin). This is the case of the impulsive
+// cylinder and of a plate (a bilge keel alone) in oscillation: no free surface.
+//
+// One step (method.md section 5), in the body's frame (the body is at rest there, the fluid at
+// infinity moves with -V(t), V the body's velocity in the earth frame; the body does not rotate):
+//   1. creation: N new blobs, one per panel (equal in theta on |zeta| = R), born one zeta-panel
+//      (R dtheta, = the core for the circle) off the wall (a blob AT the wall would be cancelled by
+//      its own image and create nothing effective), Gamma_k = u_s ds / erf(h / delta) (see the
+//      code: the smeared sheet's wall velocity), twice (the second on the slip left), so that the
+//      slip at the panel midpoints vanishes. u_s ds = Re(w_zeta t_zeta) R dtheta is finite in zeta at a
+//      plate tip, where the edge sheds. The sum is corrected uniformly so that the total of all
+//      blobs is zero to round-off (Kelvin; the correction is reported in the budget);
+//   2. convection of every blob, Heun (second order), with the velocity of the others, the images,
+//      the free stream and, for the mapped plate, the Routh self-term -Gamma z'' / (4 pi i z'^2);
+//   3. diffusion: Gaussian steps of variance 2 nu dt in each physical coordinate;
+//   4. a blob that lands inside the body is reflected: in the zeta plane the inversion
+//      zeta -> R^2 / conj(zeta), which is the mirror image about the plate for the Joukowski map
+//      and r -> R^2 / r (= 2R - r to second order) for the circle;
+//   5. population control: same-sign blobs in one cell (side = merge_cell x core) farther than
+//      merge_from R from the circle are merged at their circulation-weighted centroid (keeps the
+//      total circulation and the impulse exactly); blobs beyond remove_beyond R are removed (their
+//      circulation is recorded and the next creation restores Kelvin).
+// Blobs carry the Gaussian core of solver/fast (delta: vorticity exp(-r^2/delta^2)/(pi delta^2)); in
+// the zeta plane a blob's core is delta / |z'|, at most R / 2.
+// Force on the body (earth frame, fluid at rest at infinity): minus the rate of the fluid's impulse,
+// read off the dipole moment of the flow at infinity (z ~ zeta there): F = -rho dI/dt - m_a dV/dt,
+// I = sum Gamma (Im d, -Re d), d = zeta_j - R^2 / conj(zeta_j) (each blob with its image; Lamb
+// art. 152, Sarpkaya 1975 for the plate), m_a the potential added mass (the free-stream dipole).
+// It contains pressure and skin friction together. impulse() returns (I_x, I_y) as a complex number.
+#include <Eigen/Dense>
+#include <complex>
+#include <cstdint>
+#include <vector>
+
+#include "solver/section/vortex/random_walk.hpp"
+
+namespace ssfsrvm::section::vortex {
+
+using cplx = std::complex<double>;
+
+enum class MappedShape { Circle, Plate };
+
+struct MappedRvmSpec {
+  MappedShape shape = MappedShape::Circle;
+  double radius = 1.0;     // m, R of the circle plane (Circle: the cylinder; Plate: chord 4R)
+  int panels = 256;        // creation panels, even (plate tips at panel ends)
+  double nu = 1e-6;        // m^2/s
+  double dt = 0;           // s, required
+  double core = 0;         // m, 0: the panel length 2 pi R / N (circle) or 2 pi R / N as well (plate)
+  bool diffuse = true;     // false: inviscid convection of the created blobs (tests)
+  std::uint64_t seed = 1;
+  double merge_from = 1.0;      // merge only beyond |zeta| > R (1 + merge_from)
+  double merge_cell = 1.0;      // merge cell side in cores
+  int merge_every = 5;          // steps
+  double remove_beyond = 60.0;  // |z| > remove_beyond R
+};
+
+// Circulation bookkeeping (m^2/s), signed sums: blobs_total = created - removed (the created
+// include the Kelvin corrections); residual() is round-off. After a step, blobs_total equals
+// -removed_last (zero when nothing was removed in that step).
+struct CirculationBudget {
+  double created = 0;     // sum of the created circulations (corrections included)
+  double correction = 0;  // sum of the Kelvin corrections (|.| summed)
+  double removed = 0;     // sum of the removed circulations
+  double removed_last = 0;  // removed by the last population control (Kelvin is restored at the next creation)
+  double blobs_total = 0; // sum over the present blobs
+  double created_abs = 0; // sum of |Gamma| created
+  double residual() const { return blobs_total - (created - removed); }
+};
+
+class MappedRvm {
+public:
+  explicit MappedRvm(const MappedRvmSpec& spec);
+  // One step from t to t + dt, the body's earth-frame velocity going from v0 to v1 (linear in between).
+  void step(cplx v0, cplx v1);
+  double time() const { return t_; }
+  cplx impulse() const;
+  std::size_t size() const { return zeta_.size(); }
+  std::vector<cplx> positions() const;            // physical, body frame
+  const std::vector<double>& circulations() const { return gamma_; }
+  const CirculationBudget& budget() const { return budget_; }
+  double core() const { return core_; }
+  double bodyArea() const;
+  // Potential added mass per unit length (kg/m): normal = true for motion normal to the plate.
+  double addedMass(double rho, bool normal) const;
+  const MappedRvmSpec& spec() const { return s_; }
+
+  // Physical complex velocity w = u - i v at physical points outside the body (body frame), for
+  // the free stream w_inf = -conj(V).
+  std::vector<cplx> velocityAt(const std::vector<cplx>& z, cplx w_inf) const;
+
+private:
+  cplx map(cplx zeta) const;
+  cplx dmap(cplx zeta) const;
+  cplx d2map(cplx zeta) const;
+  cplx inverse(cplx z, cplx near) const;
+  cplx outside(cplx z) const;  // the root with |zeta| >= R  // the root nearest `near`, reflected into |zeta| >= R
+  // w at the blobs (physical) and the zeta-plane w at `wall` points.
+  void velocities(cplx w_inf, const std::vector<cplx>& zeta, std::vector<cplx>& w_blobs,
+                  const std::vector<cplx>& wall, std::vector<cplx>& w_wall) const;
+  void merge();
+  double zetaCore(cplx zeta) const;
+
+  std::vector<cplx> mid_, birth_;                     // wall collocation points, creation points (zeta)
+  MappedRvmSpec s_;
+  double core_ = 0, R_ = 1;
+  std::vector<cplx> zeta_;
+  std::vector<double> gamma_;
+  CirculationBudget budget_;
+  RandomWalk walk_;
+  double t_ = 0;
+  long steps_ = 0;
+};
+
+}  // namespace ssfsrvm::section::vortex

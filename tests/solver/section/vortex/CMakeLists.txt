@@ -1,0 +1,12 @@
+# The random vortex method (solver/section/vortex): fast checks by default, the ensembles against
+# published data in a second executable labelled validation.
+ssfsrvm_add_gtest(test_solver_section_vortex
+  SOURCES test_random_walk.cpp test_mapped_rvm.cpp
+  LIBS ssfsrvm_solver)
+target_include_directories(test_solver_section_vortex PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+
+ssfsrvm_add_gtest(test_solver_section_vortex_validation
+  SOURCES test_vortex_validation.cpp
+  LIBS ssfsrvm_solver
+  LABELS validation)
+target_include_directories(test_solver_section_vortex_validation PRIVATE ${CMAKE_SOURCE_DIR}/tests)
