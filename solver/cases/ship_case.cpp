@@ -18,6 +18,7 @@
 #include "solver/common/error.hpp"
 #include "solver/geometry/default_hull.hpp"
 #include "solver/geometry/mesh_io.hpp"
+#include "solver/section/flow_station.hpp"
 #include "solver/ship/quasi_static_station.hpp"
 #include "solver/ship/ship_run.hpp"
 
@@ -67,7 +68,7 @@ void declareShipCase(ParamTable& t, ShipCase& c) {
         "Start from the strip model's own calm equilibrium in heave and pitch (removes the strip-quadrature transient)");
   t.add("numerics.station_model", &c.station_model,
         "Flow in each station: quasi-static (hydrostatics + infinite-frequency added mass, no damping) or flow "
-        "(free-surface potential / random-vortex station)")
+        "(free-surface potential flow station; viscous adds the random vortex method)")
       .oneOf({"quasi-static", "flow"});
   t.add("numerics.dt", &c.dt, "Time step", "s").range(1e-6, 10.0);
   t.add("numerics.t_end", &c.t_end, "End time", "s").range(0.0, 1e6);
@@ -298,10 +299,40 @@ private:
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   }
 
-  ship::StationFactory factory() const {
-    if (case_.station_model == "flow")
-      throw InputError("numerics.station_model",
-                       "the free-surface flow station is not in this build yet; use quasi-static");
+  ship::StationFactory factory() {
+    if (case_.station_model == "flow") {
+      // The tank of every plane from the expected roll period without added inertia,
+      // T0 = 2 pi kxx / sqrt(g GM), and its deep-water wavelength: walls 5 wavelengths out,
+      // beaches of 2 wavelengths absorb the radiated waves (method notes 3; the section tests' choice).
+      const double beam = report_.hydrostatics.waterline_beam;
+      const double t0 = gm_ > 0 ? 2 * std::numbers::pi * kxx_ / std::sqrt(case_.g * gm_) : 2.0;
+      const double lam = case_.g * t0 * t0 / (2 * std::numbers::pi);
+      section::StationSpec st;
+      st.flow.rho = ci().rho;
+      st.flow.g = case_.g;
+      st.flow.domain.depth = case_.depth > 0 ? case_.depth : std::max(lam / 2, 3 * beam);
+      st.flow.domain.half_length = 0.5 * beam + 5 * lam;
+      st.flow.domain.body_panels = case_.body_panels;
+      st.flow.domain.fs_dx = lam / 20;
+      st.flow.domain.fs_dx_near = std::min(lam / 60, beam / 20);
+      st.flow.domain.fs_growth = 1.15;
+      st.flow.domain.closure_dx_max = lam / 8;
+      st.flow.beach = {2 * lam, 2 * std::numbers::pi / t0};
+      st.viscous = case_.viscous;
+      st.nu = case_.nu;
+      st.core = case_.core;
+      st.dt = case_.dt;
+      tank_ = {{"roll_period_estimate_s", t0},      {"wavelength_m", lam},
+               {"depth_m", st.flow.domain.depth},    {"half_length_m", st.flow.domain.half_length},
+               {"fs_dx_m", st.flow.domain.fs_dx},    {"fs_dx_near_m", st.flow.domain.fs_dx_near},
+               {"beach_length_m", st.flow.beach.length}, {"beach_strength_1_s", st.flow.beach.strength}};
+      const std::uint64_t seed = static_cast<std::uint64_t>(case_.seed);
+      return [st, seed](long id) {
+        section::StationSpec s = st;
+        s.seed = seed + static_cast<std::uint64_t>(id);  // each plane its own generator
+        return section::makeFlowStation(s);
+      };
+    }
     ship::QuasiStaticSpec q;
     q.rho = ci().rho;
     q.g = case_.g;
@@ -357,7 +388,9 @@ private:
     j["station_model"] = case_.station_model == "quasi-static"
                              ? "quasi-static: hydrostatic pressure on the displaced section plus infinite-frequency added "
                                "mass; no wave radiation, no viscosity, hence no damping"
-                             : case_.station_model;
+                             : "flow: linear free-surface potential flow in every plane (radiated waves absorbed in beaches)" +
+                                   std::string(case_.viscous ? " with the random vortex method" : ", inviscid");
+    if (!tank_.is_null()) j["tank"] = tank_;
     j["stations_active"] = driver_->stations().size();
     json params = json::array();
     for (const auto& p : case_.parameters) params.push_back({{"key", p.key}, {"value", p.value}, {"origin", p.origin}});
@@ -389,6 +422,7 @@ private:
   std::vector<std::string> warnings_;
   double mass_ = 0, gm_ = 0, kxx_ = 0, kyy_ = 0;
   Eigen::Vector2d equilibrium_ = Eigen::Vector2d::Zero();
+  nlohmann::json tank_;
   std::unique_ptr<ship::ShipDriver> driver_;
   long steps_total_ = 0;
   TraceLog trace_;
