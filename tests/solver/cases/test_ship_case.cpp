@@ -1,0 +1,138 @@
+// The ship case: keys, errors with file and line, --set, the run's files, and the shipped case files.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "solver/cases/ship_case.hpp"
+#include "solver/common/error.hpp"
+#include "support/data_dir.hpp"
+
+using namespace ssfsrvm;
+using namespace ssfsrvm::cases;
+
+namespace {
+
+std::filesystem::path scratch(const std::string& name) {
+  auto p = std::filesystem::temp_directory_path() / ("ssfsrvm_ship_case_" + name);
+  std::filesystem::remove_all(p);
+  return p;
+}
+
+std::size_t lines(const std::filesystem::path& f) {
+  std::ifstream in(f);
+  std::size_t n = 0;
+  for (std::string s; std::getline(in, s);) ++n;
+  return n;
+}
+
+ShipCase quick() {
+  ShipCase c;
+  c.name = "quick";
+  c.station_model = "quasi-static";
+  c.stations.count = 10;
+  c.dt = 0.02;
+  c.t_end = 0.4;
+  return c;
+}
+
+}  // namespace
+
+TEST(ShipCase, EveryKeyIsDocumentedAndTheTemplateHasEverySection) {
+  ShipCase c;
+  ParamTable t;
+  declareShipCase(t, c);
+  for (const auto& p : t.params()) EXPECT_FALSE(p.help.empty()) << p.key;
+  const std::string toml = t.toToml();
+  for (const char* s : {"[hull]", "[condition]", "[fluid]", "[bilge_keel]", "[stations]", "[motion]", "[initial]",
+                        "[numerics]", "[output]"})
+    EXPECT_NE(toml.find(s), std::string::npos) << s;
+}
+
+TEST(ShipCase, UnknownAndIllTypedKeysNameTheLineAndSetOverrides) {
+  ShipCase c;
+  ParamTable t;
+  declareShipCase(t, c);
+  try {
+    t.loadText("[numerics]\ndt = 0.01\ntime_step = 0.02\n", "case.toml");
+    FAIL() << "unknown key accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("case.toml:3"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(t.loadText("[motion]\nspeed = \"fast\"\n", "case.toml"), InputError);
+  EXPECT_THROW(t.loadText("[numerics]\nstation_model = \"cfd\"\n", "case.toml"), InputError);
+  t.loadText("[numerics]\ndt = 0.01\n", "case.toml");
+  t.assign("numerics.dt=0.02");
+  EXPECT_DOUBLE_EQ(c.dt, 0.02);
+  EXPECT_EQ(t.find("numerics.dt")->origin, "--set");
+  recordParameters(t, c);
+  bool found = false;
+  for (const auto& p : c.parameters) found |= p.key == "numerics.dt" && p.origin == "--set";
+  EXPECT_TRUE(found);
+}
+
+TEST(ShipCase, ARunWritesItsTraceEveryStepAndASummaryAtTheEnd) {
+  const auto out = scratch("finished");
+  ShipCase c = quick();
+  auto run = makeShipRun(c, out);
+  long steps = 0;
+  while (!run->finished()) {
+    run->step();
+    ++steps;
+    EXPECT_EQ(lines(out / "traces.csv"), static_cast<std::size_t>(steps) + 2);  // header + t = 0 + each step
+  }
+  EXPECT_EQ(steps, 20);
+  const RunSnapshot s = run->snapshot();
+  EXPECT_EQ(s.trace.size(), 21u);
+  EXPECT_EQ(s.stations.size(), 10u);
+  EXPECT_NEAR(s.t, 0.4, 1e-12);
+  std::ifstream in(out / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["status"], "finished");
+  EXPECT_EQ(j["steps"], 20);
+  EXPECT_FALSE(j["parameters"].empty());
+  EXPECT_TRUE(j.contains("decay"));
+}
+
+TEST(ShipCase, ARunStoppedEarlyKeepsItsTraceAndSaysSo) {
+  const auto out = scratch("stopped");
+  {
+    auto run = makeShipRun(quick(), out);
+    for (int n = 0; n < 5; ++n) run->step();
+  }
+  EXPECT_EQ(lines(out / "traces.csv"), 7u);
+  std::ifstream in(out / "summary.json");
+  EXPECT_EQ(nlohmann::json::parse(in)["status"], "stopped");
+}
+
+TEST(ShipCase, BadCasesAreInputErrors) {
+  ShipCase c = quick();
+  c.condition.heel_deg = 5;  // the calm pose must be upright
+  EXPECT_THROW(makeShipRun(c, {}), InputError);
+  c = quick();
+  c.hull.hull = "no/such/hull.stl";
+  EXPECT_THROW(makeShipRun(c, {}), InputError);
+  c = quick();
+  c.bilge_keel.x_start = 1.0;  // x_end missing
+  EXPECT_THROW(makeShipRun(c, {}), InputError);
+}
+
+TEST(ShipCase, TheShippedCaseFilesLoadAndBuildARun) {
+  SSFSRVM_REQUIRE_DATA(hull, "hulls/kvlcc2_fullscale_nmri_wallsided_above_DLWL.stl");
+  for (const char* name : {"default_roll_decay", "dtmb5415_fr0", "dtmb5415_fr0138", "kvlcc2_0kn", "kvlcc2_15kn"}) {
+    ShipCase c;
+    ParamTable t;
+    declareShipCase(t, c);
+    t.loadFile(std::filesystem::path(SSFSRVM_SOURCE_DIR) / "assets/cases" / (std::string(name) + ".toml"));
+    c.data_dir = ssfsrvm::test::dataDir().string();
+    c.station_model = "quasi-static";  // building the flow tanks is the runs' business, not this test's
+    c.added_mass = false;
+    auto run = makeShipRun(c, {});
+    const RunSnapshot s = run->snapshot();
+    EXPECT_GT(s.stations.size(), 10u) << name;
+    EXPECT_GT(s.hull_length, 0) << name;
+    run->step();
+    EXPECT_TRUE(s.trace.size() >= 1) << name;
+  }
+}
