@@ -7,3 +7,6 @@ add_test(NAME cli_commands
   COMMAND ${CMAKE_COMMAND} -DEXE=${SSFSRVM_EXE} -DDATA=${SSFSRVM_SHARED_DATA} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_ok
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_commands.cmake)
 set_tests_properties(cli_commands PROPERTIES ENVIRONMENT "DISPLAY=")
+add_test(NAME run_cli
+  COMMAND ${CMAKE_COMMAND} -DEXE=${SSFSRVM_EXE} -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run_cli
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)

@@ -1,0 +1,52 @@
+# `ssfsrvm run`: a short quasi-static run writes traces.csv and summary.json; bad keys and values are
+# exit code 2 with file:line or the option; SIGTERM stops a run and keeps its trace and summary.
+include(${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+set(CASE ${SRC}/assets/cases/default_roll_decay.toml)
+set(quick --set numerics.station_model=quasi-static --set stations.count=10 --set numerics.dt=0.02)
+
+execute_process(COMMAND ${EXE} run ${CASE} ${quick} --set numerics.t_end=0.4 --out ${WORK}/ok
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(SEND_ERROR "run: exit code ${rc}: ${err}")
+endif()
+file(STRINGS ${WORK}/ok/traces.csv rows)
+list(LENGTH rows n)
+if(NOT n EQUAL 22)  # header, t = 0 and 20 steps
+  message(SEND_ERROR "run: traces.csv has ${n} lines, expected 22")
+endif()
+list(GET rows 0 header)
+if(NOT header MATCHES "^t,sway,heave,roll,pitch,sway_rate,heave_rate,roll_rate,pitch_rate,F_sway,F_heave,M_roll,M_pitch")
+  message(SEND_ERROR "run: traces.csv header '${header}'")
+endif()
+file(READ ${WORK}/ok/summary.json summary)
+string(JSON status GET "${summary}" status)
+string(JSON origin GET "${summary}" parameters 0 origin)
+if(NOT status STREQUAL "finished")
+  message(SEND_ERROR "run: summary status '${status}'")
+endif()
+if(NOT err MATCHES "ETA")
+  message(SEND_ERROR "run: no progress line with ETA on stderr: ${err}")
+endif()
+
+expect_bad(run_unknown_set "numerics.time_step" run ${CASE} --set numerics.time_step=1 --out ${WORK}/bad)
+expect_bad(run_bad_range "numerics.dt" run ${CASE} --set numerics.dt=-1 --out ${WORK}/bad)
+expect_bad(run_no_out "--out" run ${CASE})
+file(WRITE ${WORK}/bad.toml "[numerics]\ndt = 0.01\nsteps = 3\n")
+expect_bad(run_unknown_key_line "bad.toml:3" run ${WORK}/bad.toml --out ${WORK}/bad)
+file(WRITE ${WORK}/heeled.toml "[condition]\nheel = 5\n")
+expect_bad(run_heeled_calm "condition.heel" run ${WORK}/heeled.toml --out ${WORK}/bad)
+
+# SIGTERM: a long run stopped after 3 s keeps every step it made and says so in the summary.
+execute_process(COMMAND timeout -s TERM 3 ${EXE} run ${CASE} ${quick} --set numerics.t_end=100000 --out ${WORK}/term
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(STRINGS ${WORK}/term/traces.csv rows)
+list(LENGTH rows n)
+file(READ ${WORK}/term/summary.json summary)
+string(JSON status GET "${summary}" status)
+if(n LESS 3 OR NOT status STREQUAL "stopped")
+  message(SEND_ERROR "run SIGTERM: ${n} trace lines, status '${status}' (exit ${rc}: ${err})")
+else()
+  message(STATUS "ok run_sigterm: ${n} trace lines kept, exit ${rc}")
+endif()
