@@ -229,6 +229,7 @@ public:
     ds.dt = case_.dt;
     ds.gravity = case_.g;
     ds.free = {case_.free_sway, case_.free_heave, case_.free_roll, case_.free_pitch};
+    ds.piercing_only = case_.station_model == "flow";  // the section flow has one body piercing the surface
     if (case_.equilibrate) {
       const Eigen::Vector2d eq = ship::stripEquilibrium(m, ds, ci().rho);
       equilibrium_ = eq;
@@ -392,6 +393,8 @@ private:
                                    std::string(case_.viscous ? " with the random vortex method" : ", inviscid");
     if (!tank_.is_null()) j["tank"] = tank_;
     j["stations_active"] = driver_->stations().size();
+    if (!driver_->droppedLoops().empty())
+      j["submerged_loops_dropped_in_planes"] = driver_->droppedLoops();  // their buoyancy is missing
     json params = json::array();
     for (const auto& p : case_.parameters) params.push_back({{"key", p.key}, {"value", p.value}, {"origin", p.origin}});
     j["parameters"] = params;

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -62,7 +63,8 @@ Calm calmOf(const ShipModel& m) {
 }
 
 // Calm-pose sections with keels, without loops lying wholly above the surface.
-std::vector<Contour> cut(const geometry::MeshSlicer& slicer, const ShipModel& m, double x_earth) {
+std::vector<Contour> cut(const geometry::MeshSlicer& slicer, const ShipModel& m, double x_earth, bool piercing_only,
+                         bool& dropped) {
   geometry::Station st;
   st.x = x_earth;
   st.loops = slicer.at(x_earth);
@@ -71,7 +73,14 @@ std::vector<Contour> cut(const geometry::MeshSlicer& slicer, const ShipModel& m,
   for (auto& loop : st.loops) {
     double zmin = INFINITY;
     for (const auto& p : loop.points) zmin = std::min(zmin, p.y());
-    if (zmin < 0 && loop.closed && loop.points.size() >= 3) out.push_back(std::move(loop));
+    if (!(zmin < 0 && loop.closed && loop.points.size() >= 3)) continue;
+    double zmax = -INFINITY;
+    for (const auto& p : loop.points) zmax = std::max(zmax, p.y());
+    if (piercing_only && zmax <= 0) {
+      dropped = true;
+      continue;
+    }
+    out.push_back(std::move(loop));
   }
   return out;
 }
@@ -134,7 +143,12 @@ ShipDriver::ShipDriver(ShipModel model, DriverSpec spec, StationFactory factory)
   evaluate(state_.position, state_.velocity);
 }
 
-std::vector<Contour> ShipDriver::cutAt(double x) const { return cut(*slicer_, model_, x + centre_earth_.x()); }
+std::vector<Contour> ShipDriver::cutAt(double x, long id) {
+  bool dropped = false;
+  auto loops = cut(*slicer_, model_, x + centre_earth_.x(), spec_.piercing_only, dropped);
+  if (dropped && std::find(dropped_.begin(), dropped_.end(), id) == dropped_.end()) dropped_.push_back(id);
+  return loops;
+}
 
 void ShipDriver::syncPlanes() {
   const section::cplx ref(centre_earth_.y(), centre_earth_.z());
@@ -159,12 +173,17 @@ void ShipDriver::syncPlanes() {
   }
   for (auto& s : stations_) {
     if (!track_ && s.model) continue;  // zero speed: the planes and their sections stay
-    std::vector<Contour> sec = cutAt(s.x);
+    std::vector<Contour> sec = cutAt(s.x, s.id);
     const bool changed = !s.model || !sameSections(sec, s.section);
     if (!s.model) s.model = factory_(s.id);
     if (changed) {
       s.section = std::move(sec);
-      s.model->setSection(s.section, ref);
+      try {
+        s.model->setSection(s.section, ref);
+      } catch (const InputError& e) {
+        throw InputError(fmt::format("station plane {} at x = {:.4g} m ({:.4g} m from G)", s.id, s.x + centre_earth_.x(), s.x),
+                         e.what());
+      }
     }
   }
 }

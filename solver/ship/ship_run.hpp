@@ -69,6 +69,9 @@ struct DriverSpec {
   double dt = 0;        // s
   double gravity = 9.81;
   std::array<bool, 4> free{true, true, true, true};  // sway, heave, roll, pitch
+  // Drop loops that lie wholly under water (a bulb, a skeg cut off from the hull) for station models
+  // that handle one body piercing the surface; the planes where it happened are listed.
+  bool piercing_only = false;
   Eigen::Vector4d initial_position = Eigen::Vector4d::Zero();  // from the calm pose
   Eigen::Vector4d initial_velocity = Eigen::Vector4d::Zero();
 };
@@ -100,13 +103,16 @@ public:
   const DriverSpec& spec() const { return spec_; }
   double hullLengthX() const { return hull_hi_ - hull_lo_; }
   std::vector<section::StationView> views() const;
+  // Plane ids whose wholly submerged loops were dropped (piercing_only).
+  const std::vector<long>& droppedLoops() const { return dropped_; }
   // O^ -> G in the translating frame for the present rotation.
   Eigen::Vector3d centreToG() const;
 
 private:
   void syncPlanes();   // birth / retirement / sections at the present time
   void evaluate(const Eigen::Vector4d& q, const Eigen::Vector4d& v);  // loads at t_ -> acc_, load_
-  std::vector<geometry::Contour> cutAt(double x) const;
+  std::vector<geometry::Contour> cutAt(double x, long id);
+  std::vector<long> dropped_;
 
   ShipModel model_;
   DriverSpec spec_;
