@@ -122,8 +122,28 @@ void drawFilledContours(ImDrawList* dl, const PlotFrame& f, const ScalarGrid& g,
   std::vector<float> xs(static_cast<std::size_t>(g.nx)), ys(static_cast<std::size_t>(g.ny));
   for (int i = 0; i < g.nx; ++i) xs[static_cast<std::size_t>(i)] = f.sx(g.x0 + (i + 0.5) * g.dx);
   for (int j = 0; j < g.ny; ++j) ys[static_cast<std::size_t>(j)] = f.sy(g.y0 + (j + 0.5) * g.dy);
+  const float w = 2.f * lv.vmax / static_cast<float>(lv.bands);
+  auto bandOf = [&](float v) { return std::clamp(static_cast<int>(std::floor((v + lv.vmax) / w)), 0, lv.bands - 1); };
+  // Cells whose four corners lie in one band are merged into one quad per run along the row:
+  // most of a vorticity field is the quiet middle band, and the rasteriser (llvmpipe on these
+  // machines) pays per triangle.
+  auto uniformBand = [&](int i, int j) {
+    const int b = bandOf(g.at(i, j));
+    return bandOf(g.at(i + 1, j)) == b && bandOf(g.at(i, j + 1)) == b && bandOf(g.at(i + 1, j + 1)) == b ? b : -1;
+  };
   for (int j = 0; j + 1 < g.ny; ++j) {
     for (int i = 0; i + 1 < g.nx; ++i) {
+      const int band = uniformBand(i, j);
+      if (band >= 0) {
+        int k = i;
+        while (k + 2 < g.nx && uniformBand(k + 1, j) == band) ++k;
+        const float x0 = xs[static_cast<std::size_t>(i)], x1 = xs[static_cast<std::size_t>(k + 1)];
+        const float y0 = ys[static_cast<std::size_t>(j)], y1 = ys[static_cast<std::size_t>(j + 1)];
+        const Vtx quad[4] = {{x0, y0, 0.f}, {x1, y0, 0.f}, {x1, y1, 0.f}, {x0, y1, 0.f}};
+        fillConvex(dl, quad, 4, cols[static_cast<std::size_t>(band)], uv);
+        i = k;
+        continue;
+      }
       const Vtx a{xs[static_cast<std::size_t>(i)], ys[static_cast<std::size_t>(j)], g.at(i, j)};
       const Vtx b{xs[static_cast<std::size_t>(i + 1)], ys[static_cast<std::size_t>(j)], g.at(i + 1, j)};
       const Vtx c{xs[static_cast<std::size_t>(i + 1)], ys[static_cast<std::size_t>(j + 1)], g.at(i + 1, j + 1)};

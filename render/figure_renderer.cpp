@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -276,6 +277,11 @@ FigureRenderer::FigureRenderer(const GlApi& gl, UiFonts fonts, int msaaSamples) 
   scene_.setMultisample(msaaSamples);
 }
 
+FigureRenderer::~FigureRenderer() {
+  if (cacheFbo_ != 0) gl_.DeleteFramebuffers(1, &cacheFbo_);
+  if (cacheColour_ != 0) gl_.DeleteRenderbuffers(1, &cacheColour_);
+}
+
 void FigureRenderer::ensureUploaded(const HullFigure& figure) {
   const std::size_t sig = figureSignature(figure);
   if (uploadedFigure_ == &figure && uploadedRevision_ == figure.revision && uploadedSignature_ == sig) return;
@@ -305,9 +311,9 @@ void FigureRenderer::draw(const HullFigure& figure, const ViewState& view, int f
   if (layout.sections_visible) drawSectionsWindow(figure, view, layout, fonts);
 }
 
-void FigureRenderer::drawBackdrop(int fbWidth, int fbHeight) {
+void FigureRenderer::drawBackdrop(int fbWidth, int fbHeight, bool gradient) {
   if (fbWidth <= 0 || fbHeight <= 0) return;
-  scene_.drawBackground(fbWidth, fbHeight, kBackgroundTop, kBackgroundBottom);
+  scene_.drawBackground(fbWidth, fbHeight, kBackgroundTop, kBackgroundBottom, gradient);
 }
 
 void FigureRenderer::drawView3d(const HullFigure& figure, const ViewState& view, const RectF& a, int fbWidth,
@@ -338,7 +344,47 @@ void FigureRenderer::drawView3d(const HullFigure& figure, const ViewState& view,
   const int bottom = static_cast<int>(std::lround((a.y + a.h) * fy));
   vp.y = fbHeight - bottom;
   vp.h = bottom - top;
-  scene_.draw(mats, vp, fx * fonts.scale);
+  if (!cacheEnabled_) {
+    scene_.draw(mats, vp, fx * fonts.scale);
+  } else {
+    std::size_t key = figureSignature(figure);
+    auto mix = [&key](std::size_t v) { key ^= v + 0x9e3779b97f4a7c15ull + (key << 6) + (key >> 2); };
+    for (float f : {cam.azimuth_deg, cam.elevation_deg, cam.distance, cam.target[0], cam.target[1], cam.target[2],
+                    cam.fov_y_deg, fx * fonts.scale})
+      mix(std::hash<float>{}(f));
+    for (int v : {vp.x, vp.y, vp.w, vp.h, fbWidth, fbHeight}) mix(std::hash<int>{}(v));
+    mix(figure.revision);
+    mix(reinterpret_cast<std::uintptr_t>(&figure));
+    GLint target = 0, previousRead = 0;
+    gl_.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+    gl_.GetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previousRead);
+    gl_.Disable(GL_SCISSOR_TEST);  // blits are scissored
+    if (cacheValid_ && key == cacheKey_ && cacheW_ == vp.w && cacheH_ == vp.h) {
+      gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, cacheFbo_);
+      gl_.BlitFramebuffer(0, 0, vp.w, vp.h, vp.x, vp.y, vp.x + vp.w, vp.y + vp.h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    } else {
+      scene_.draw(mats, vp, fx * fonts.scale);
+      gl_.Disable(GL_SCISSOR_TEST);
+      if (cacheW_ != vp.w || cacheH_ != vp.h || cacheFbo_ == 0) {
+        if (cacheFbo_ == 0) gl_.GenFramebuffers(1, &cacheFbo_);
+        if (cacheColour_ == 0) gl_.GenRenderbuffers(1, &cacheColour_);
+        gl_.BindRenderbuffer(GL_RENDERBUFFER, cacheColour_);
+        gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, 0, GL_RGBA8, vp.w, vp.h);
+        gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, cacheFbo_);
+        gl_.FramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, cacheColour_);
+        cacheW_ = vp.w;
+        cacheH_ = vp.h;
+      }
+      gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(target));
+      gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, cacheFbo_);
+      cacheValid_ = gl_.CheckFramebufferStatus(GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+      if (cacheValid_)
+        gl_.BlitFramebuffer(vp.x, vp.y, vp.x + vp.w, vp.y + vp.h, 0, 0, vp.w, vp.h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      cacheKey_ = key;
+    }
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target));
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(previousRead));
+  }
 
   // 2-D overlays on the 3-D view (behind the windows).
   ImDrawList* bg = ImGui::GetBackgroundDrawList();

@@ -46,6 +46,14 @@ class FigureRenderer {
   /// by setupImGuiFontsAndStyle (null fonts: ImGui's current font). `msaaSamples` > 1
   /// anti-aliases the 3-D view through a multisampled framebuffer object (see SceneRenderer).
   explicit FigureRenderer(const GlApi& gl, UiFonts fonts = {}, int msaaSamples = 4);
+  ~FigureRenderer();
+  FigureRenderer(const FigureRenderer&) = delete;
+  FigureRenderer& operator=(const FigureRenderer&) = delete;
+
+  /// Keep the last 3-D picture of drawView3d in a framebuffer object and copy it back while
+  /// camera, viewport and figure stay the same: a software rasteriser (llvmpipe) spends most of
+  /// a workbench frame on the multisampled scene otherwise. Off by default.
+  void setCacheView3d(bool on) { cacheEnabled_ = on; }
 
   /// See drawHullFigure.
   void draw(const HullFigure& figure, const ViewState& view, int fbWidth, int fbHeight);
@@ -53,7 +61,7 @@ class FigureRenderer {
   /// The parts of draw() for a view of one's own layout: the backdrop gradient over the whole
   /// framebuffer (clears colour and depth), then the 3-D view with its labels, triad and
   /// caption inside `area` (display units). Call inside an ImGui frame.
-  void drawBackdrop(int fbWidth, int fbHeight);
+  void drawBackdrop(int fbWidth, int fbHeight, bool gradient = true);
   void drawView3d(const HullFigure& figure, const ViewState& view, const RectF& area, int fbWidth, int fbHeight);
 
   /// The camera used by the last draw (after auto-fit) and the layout it used; the workbench
@@ -72,6 +80,11 @@ class FigureRenderer {
   std::size_t uploadedSignature_ = 0;
   OrbitCamera lastCamera_;
   FigureLayout lastLayout_;
+  bool cacheEnabled_ = false;
+  bool cacheValid_ = false;
+  std::size_t cacheKey_ = 0;
+  GLuint cacheFbo_ = 0, cacheColour_ = 0;
+  int cacheW_ = 0, cacheH_ = 0;
 };
 
 /// Clears the framebuffer (fbWidth x fbHeight pixels), draws the 3-D view of `figure` and

@@ -455,7 +455,7 @@ void SceneRenderer::fillBackground(int originX, int originY) {
   gl_.BindVertexArray(0);
 }
 
-void SceneRenderer::drawBackground(int fbWidth, int fbHeight, Rgba top, Rgba bottom) {
+void SceneRenderer::drawBackground(int fbWidth, int fbHeight, Rgba top, Rgba bottom, bool fill) {
   bgTop_ = top;
   bgBottom_ = bottom;
   fbHeight_ = fbHeight;
@@ -466,7 +466,7 @@ void SceneRenderer::drawBackground(int fbWidth, int fbHeight, Rgba top, Rgba bot
   gl_.ClearDepth(1.0);
   gl_.ClearColor(bottom.r, bottom.g, bottom.b, 1.f);
   gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  fillBackground(0, 0);
+  if (fill) fillBackground(0, 0);
 }
 
 void SceneRenderer::draw(const CameraMatrices& camera, PixelViewport vp, float pixelScale) {

@@ -43,8 +43,9 @@ class SceneRenderer {
   [[nodiscard]] int multisample() const { return samples_; }
 
   /// Fills the whole framebuffer with a vertical gradient (no depth test) and clears depth.
-  /// The gradient is remembered as the backdrop of the multisampled 3-D view.
-  void drawBackground(int fbWidth, int fbHeight, Rgba top, Rgba bottom);
+  /// The gradient is remembered as the backdrop of the multisampled 3-D view. `fill` false:
+  /// only clears to `bottom` (when panels cover the frame, the gradient is wasted fill rate).
+  void drawBackground(int fbWidth, int fbHeight, Rgba top, Rgba bottom, bool fill = true);
 
   /// Draws the uploaded scene into `viewport` of the framebuffer bound for drawing (scissored
   /// to it). `pixelScale` multiplies line widths (framebuffer pixels per UI unit).

@@ -22,6 +22,8 @@
 #include <filesystem>
 #include <vector>
 
+#include <sys/resource.h>
+
 namespace ssfsrvm::workbench {
 
 namespace {
@@ -157,6 +159,15 @@ int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindo
     if (o.autostart || o.bench_frames > 0) startRun();
 
     std::vector<double> frameMs;
+    // Process CPU time over the measured frames: on a loaded machine wall-clock frame times
+    // grow with the load, the work per frame (GUI thread + llvmpipe's threads) does not.
+    auto cpuSeconds = [] {
+      rusage u{};
+      getrusage(RUSAGE_SELF, &u);
+      return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+             1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+    };
+    double cpuAtStart = 0;
     int fbW = 0, fbH = 0, counted = 0, exportCount = 0;
     bool shotTaken = false;
     std::shared_ptr<const cases::RunSnapshot> snap;
@@ -234,13 +245,17 @@ int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindo
       if (req.stop) runner.stop();
       if (o.bench_frames > 0) {
         frameMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        if (frameMs.size() == 10) cpuAtStart = cpuSeconds();
         if (static_cast<int>(frameMs.size()) >= o.bench_frames + 10) {
           const std::vector<double> v(frameMs.begin() + 10, frameMs.end());  // the first frames compile shaders
           const auto s = runner.latest();
+          const double cpuMs = 1e3 * (cpuSeconds() - cpuAtStart) / static_cast<double>(v.size());
           std::printf("bench-ui %dx%d, %zu frames while the run stepped (%ld steps, %s): frame time p50 %.2f ms, "
-                      "p95 %.2f ms, p99 %.2f ms, max %.2f ms (target < 33 ms)\n",
+                      "p95 %.2f ms, p99 %.2f ms, max %.2f ms (target < 33 ms); process CPU %.2f ms per frame "
+                      "(includes the worker's)\n",
                       fbW, fbH, v.size(), runner.steps(), state == cases::RunState::Running ? "running" : "ended",
-                      percentile(v, 50), percentile(v, 95), percentile(v, 99), *std::max_element(v.begin(), v.end()));
+                      percentile(v, 50), percentile(v, 95), percentile(v, 99), *std::max_element(v.begin(), v.end()),
+                      cpuMs);
           break;
         }
       }

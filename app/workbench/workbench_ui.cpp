@@ -191,6 +191,7 @@ WorkbenchUi::WorkbenchUi(const render::GlApi& gl, render::UiFonts fonts, render:
     : fonts_(fonts), figureRenderer_(gl, fonts, msaaSamples), baseHull_(std::move(hull)), hull_(baseHull_), case_(runCase) {
   view_.show_info = false;
   view_.show_sections = false;
+  figureRenderer_.setCacheView3d(true);
   hull_.stations.clear();
 }
 
@@ -226,7 +227,7 @@ UiRequests WorkbenchUi::draw(const cases::RunSnapshot* snap, const RunStatus& st
   const float W = io.DisplaySize.x, H = io.DisplaySize.y;
   rects_ = computeWorkbenchLayout(W, H, fonts_.scale);
   if (snap != nullptr && !snap->stations.empty()) station_ = std::clamp(station_, 0, static_cast<int>(snap->stations.size()) - 1);
-  figureRenderer_.drawBackdrop(fbWidth, fbHeight);
+  figureRenderer_.drawBackdrop(fbWidth, fbHeight, false);  // the panels cover the frame
   drawHullPanel(snap, fbWidth, fbHeight);
   drawRunPanel(snap, status, req);
   drawCasePanel(status);
