@@ -79,6 +79,14 @@ void declareShipCase(ParamTable& t, ShipCase& c) {
   t.add("numerics.body_panels", &c.body_panels, "Panels on the wetted body of each station").range(8, 4000);
   t.add("numerics.threads", &c.threads, "Threads over stations; 0: OpenMP's default").range(0, 1024);
   t.add("output.trace_every", &c.trace_every, "Write a trace line every N steps").range(1, 1000000);
+  t.add("output.vorticity_stations", &c.vorticity_stations,
+        "Planes to write the vorticity of, as chi/L from the bow (the nearest active plane), e.g. [0.504]")
+      .range(-1.0, 2.0);
+  t.add("output.vorticity_times", &c.vorticity_times,
+        "Times to write the vorticity at (VTK image data vorticity_<plane>_<step>.vti, ParaView)", "s")
+      .range(0.0, 1e6);
+  t.add("output.vorticity_cells", &c.vorticity_cells, "Grid cells across two beams of the vorticity image")
+      .range(10, 4000);
 }
 
 void recordParameters(const ParamTable& table, ShipCase& c) {
@@ -268,6 +276,7 @@ public:
       throw;
     }
     if (driver_->steps() % case_.trace_every == 0 || finished()) record();
+    writeVorticity();
     if (finished()) writeSummary("finished");
   }
 
@@ -360,6 +369,46 @@ private:
     }
   }
 
+  // VTK XML image data of the blobs' vorticity (section::vorticityOnGrid) in the planes nearest the
+  // requested chi/L, at the first step at or after each requested time; a window of two beams by
+  // 1.5 drafts below to half a draft above the calm surface, in plane coordinates (y, z).
+  void writeVorticity() {
+    if (out_.empty() || case_.vorticity_stations.empty()) return;
+    const double t = driver_->time(), dt = case_.dt;
+    bool due = false;
+    for (double tv : case_.vorticity_times) due |= tv <= t + 1e-9 && tv > t - dt + 1e-9;
+    if (!due) return;
+    const double beam = report_.hydrostatics.waterline_beam, draft = report_.position.draft;
+    const auto views = driver_->views();
+    if (views.empty()) return;
+    // chi/L from the bow: x of the bow in the translating frame is the largest active-plane x with a section.
+    double x_bow = -INFINITY, x_stern = INFINITY;
+    for (const auto& s : driver_->stations())
+      if (!s.section.empty()) x_bow = std::max(x_bow, s.x), x_stern = std::min(x_stern, s.x);
+    const double length = x_bow - x_stern;
+    for (double f : case_.vorticity_stations) {
+      const double x = x_bow - f * length;
+      const section::StationView* best = nullptr;
+      for (const auto& v : views)
+        if (!best || std::abs(v.x - x) < std::abs(best->x - x)) best = &v;
+      const int ny = case_.vorticity_cells, nz = std::max(10, static_cast<int>(ny * 2.0 * draft / (2 * beam)));
+      const section::VorticityGrid g = section::vorticityOnGrid(*best, -beam, beam, -1.5 * draft, 0.5 * draft, ny, nz);
+      const auto file = out_ / fmt::format("vorticity_{}_{:06d}.vti", best->id, driver_->steps());
+      std::ofstream o(file);
+      o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
+      o << fmt::format("<!-- plane {} at x = {:.6g} m from G (chi/L {:.4g} from the bow), t = {:.6g} s; axes y (port), z (up); "
+                       "vorticity 1/s -->\n",
+                       best->id, best->x, (x_bow - best->x) / length, t);
+      o << fmt::format("<ImageData WholeExtent=\"0 {} 0 {} 0 0\" Origin=\"{} {} 0\" Spacing=\"{} {} 1\">\n", g.ny - 1,
+                       g.nz - 1, g.y0 + 0.5 * g.dy, g.z0 + 0.5 * g.dz, g.dy, g.dz);
+      o << fmt::format("<Piece Extent=\"0 {} 0 {} 0 0\">\n<PointData Scalars=\"vorticity\">\n", g.ny - 1, g.nz - 1);
+      o << "<DataArray type=\"Float32\" Name=\"vorticity\" format=\"ascii\">\n";
+      for (std::size_t i = 0; i < g.omega.size(); ++i) o << g.omega[i] << ((i + 1) % 10 ? ' ' : '\n');
+      o << "\n</DataArray>\n</PointData>\n</Piece>\n</ImageData>\n</VTKFile>\n";
+      vorticity_files_.push_back(file.filename().string());
+    }
+  }
+
   void writeSummary(const std::string& status) {
     summary_written_ = true;
     if (out_.empty()) return;
@@ -393,6 +442,7 @@ private:
                                    std::string(case_.viscous ? " with the random vortex method" : ", inviscid");
     if (!tank_.is_null()) j["tank"] = tank_;
     j["stations_active"] = driver_->stations().size();
+    j["vorticity_files"] = vorticity_files_;
     if (!driver_->droppedLoops().empty())
       j["submerged_loops_dropped_in_planes"] = driver_->droppedLoops();  // their buoyancy is missing
     json params = json::array();
@@ -422,7 +472,7 @@ private:
   std::chrono::steady_clock::time_point start_;
   HullReport report_;
   std::string hull_path_, error_;
-  std::vector<std::string> warnings_;
+  std::vector<std::string> warnings_, vorticity_files_;
   double mass_ = 0, gm_ = 0, kxx_ = 0, kyy_ = 0;
   Eigen::Vector2d equilibrium_ = Eigen::Vector2d::Zero();
   nlohmann::json tank_;

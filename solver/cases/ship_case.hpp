@@ -53,6 +53,9 @@ struct ShipCase {
   int threads = 0;         // 0: OpenMP's default
   // Output
   int trace_every = 1;     // write a trace line every N steps
+  std::vector<double> vorticity_stations;  // chi/L from the bow of the planes to write vorticity at
+  std::vector<double> vorticity_times;     // s, when (the first step at or after each)
+  int vorticity_cells = 200;               // grid cells across 2 beams
 
   // Parameters as read: key, value, origin (filled by recordParameters; reported in summary.json).
   struct Setting {

@@ -6,7 +6,8 @@ file(MAKE_DIRECTORY ${WORK})
 set(CASE ${SRC}/assets/cases/default_roll_decay.toml)
 set(quick --set numerics.station_model=quasi-static --set stations.count=10 --set numerics.dt=0.02)
 
-execute_process(COMMAND ${EXE} run ${CASE} ${quick} --set numerics.t_end=0.4 --out ${WORK}/ok
+execute_process(COMMAND ${EXE} run ${CASE} ${quick} --set numerics.t_end=0.4 --set output.vorticity_stations=[0.5]
+                        --set output.vorticity_times=[0.2] --out ${WORK}/ok
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(SEND_ERROR "run: exit code ${rc}: ${err}")
@@ -25,6 +26,10 @@ string(JSON status GET "${summary}" status)
 string(JSON origin GET "${summary}" parameters 0 origin)
 if(NOT status STREQUAL "finished")
   message(SEND_ERROR "run: summary status '${status}'")
+endif()
+file(GLOB vti ${WORK}/ok/vorticity_*_000010.vti)
+if(NOT vti)
+  message(SEND_ERROR "run: no vorticity image at step 10")
 endif()
 if(NOT err MATCHES "ETA")
   message(SEND_ERROR "run: no progress line with ETA on stderr: ${err}")
