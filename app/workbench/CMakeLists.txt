@@ -30,7 +30,7 @@ if(_solver_sources MATCHES "ship_case\\.cpp")
   endif()
 endif()
 if(_ship_case_ready)
-  target_compile_definitions(ssfsrvm_workbench_ui PRIVATE SSFSRVM_HAVE_SHIP_CASE=1)
+  target_compile_definitions(ssfsrvm_workbench_ui PUBLIC SSFSRVM_HAVE_SHIP_CASE=1)
   message(STATUS "ssfsrvm-workbench: with the ship run")
 endif()
 

@@ -94,6 +94,9 @@ int main(int argc, char** argv) {
         set("synthetic.draft", rep.floating ? rep.position.draft : 0.4 * (box.hi.z() - box.lo.z()));
       }
     }
+    // The ship run's x is about its body centre; the middle of the mesh's length is the nearest
+    // guess the snapshot allows (exact for a centre at midships).
+    const double xOffset = runCase->kind() == "ship" ? 0.5 * (r.loaded.report.bounds.lo.x() + r.loaded.report.bounds.hi.x()) : 0.0;
     if (!casePath.empty()) runCase->table().loadFile(casePath);
     for (const std::string& a : caseSets) runCase->table().assign(a, "--case-set");
 
@@ -103,6 +106,7 @@ int main(int argc, char** argv) {
       headless.out_dir = out;
       headless.ui_scale = uiScale > 0.f ? uiScale : 1.f;
       headless.overlay_csv = win.overlay_csv;
+      headless.station_x_offset = xOffset;
       headless.case_path = casePath.empty() ? std::string("case.toml") : casePath;
       return workbench::runHeadless(std::move(figure), *runCase, headless);
     }
@@ -111,6 +115,7 @@ int main(int argc, char** argv) {
     win.vsync = !noVsync;
     win.bench_frames = benchFrames;
     win.ui_scale = uiScale;
+    win.station_x_offset = xOffset;
     win.case_path = casePath.empty() ? std::string("case.toml") : casePath;
     return workbench::runWorkbenchWindow(std::move(figure), *runCase, win);
   } catch (const CLI::ParseError& e) {

@@ -139,6 +139,7 @@ int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindo
     WorkbenchUi ui(gl, fonts, std::move(hull), &runCase);
     ui.camera_input = !o.no_input;
     ui.case_path = o.case_path;
+    ui.station_x_offset = o.station_x_offset;
     if (!o.overlay_csv.empty()) {
       try {
         ui.setOverlay(loadTraceCsv(o.overlay_csv));
@@ -290,6 +291,7 @@ int runHeadless(render::HullFigure hull, RunCase& runCase, const HeadlessOptions
   WorkbenchUi ui(off.gl(), off.fonts(), std::move(hull), &runCase);
   ui.camera_input = false;
   ui.case_path = o.case_path;
+  ui.station_x_offset = o.station_x_offset;
   if (!o.overlay_csv.empty()) {
     ui.setOverlay(loadTraceCsv(o.overlay_csv));
     ui.overlay_path = o.overlay_csv;

@@ -21,6 +21,7 @@ struct RunWindowOptions {
   std::string case_path;        // shown in the case panel
   std::string overlay_csv;      // experiment for the roll plot
   std::string export_dir = "."; // where the PNG / CSV export buttons write
+  double station_x_offset = 0;  // WorkbenchUi::station_x_offset
 };
 
 int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindowOptions& options);
@@ -33,6 +34,7 @@ struct HeadlessOptions {
   float ui_scale = 1.f;       // the window's scale on a 1x display, so both give the same pixels
   std::string overlay_csv;
   std::string case_path;
+  double station_x_offset = 0;
 };
 
 int runHeadless(render::HullFigure hull, RunCase& runCase, const HeadlessOptions& options);

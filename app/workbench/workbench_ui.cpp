@@ -199,15 +199,17 @@ void WorkbenchUi::updateActiveStations(const cases::RunSnapshot* snap) {
   std::vector<double> xs;
   if (snap != nullptr)
     for (const auto& st : snap->stations) xs.push_back(st.x);
+  xs.push_back(station_x_offset);
   if (xs == shownStations_ && station_ == shownPick_) return;
   shownStations_ = xs;
   shownPick_ = station_;
   // The run's planes replace the report's: they are the ones with flow in them.
   hull_.stations.clear();
   const render::Bounds3 b = render::figureBounds(baseHull_);
-  for (std::size_t i = 0; i < xs.size(); ++i) {
+  const std::size_t n = snap != nullptr ? snap->stations.size() : 0;
+  for (std::size_t i = 0; i < n; ++i) {
     render::StationPlane p;
-    p.x = static_cast<float>(xs[i]);
+    p.x = static_cast<float>(xs[i] + station_x_offset);
     p.y_min = b.valid ? b.min[1] * 1.15f : -1.f;
     p.y_max = b.valid ? b.max[1] * 1.15f : 1.f;
     p.z_min = b.valid ? b.min[2] - 0.1f * (b.max[2] - b.min[2]) : 0.f;
@@ -215,7 +217,8 @@ void WorkbenchUi::updateActiveStations(const cases::RunSnapshot* snap) {
     const bool picked = static_cast<int>(i) == station_;
     p.fill = picked ? render::Rgba{0.85f, 0.35f, 0.10f, 0.28f} : render::Rgba{0.15f, 0.55f, 0.60f, 0.20f};
     p.outline = picked ? render::Rgba{0.75f, 0.25f, 0.05f, 0.95f} : render::Rgba{0.10f, 0.40f, 0.45f, 0.85f};
-    p.label = "St " + std::to_string(snap->stations[i].id);
+    // Many planes: label the picked one and the ends only, or the labels run into each other.
+    if (n <= 8 || picked || i == 0 || i + 1 == n) p.label = "St " + std::to_string(snap->stations[i].id);
     hull_.stations.push_back(p);
   }
   ++hull_.revision;
@@ -226,7 +229,10 @@ UiRequests WorkbenchUi::draw(const cases::RunSnapshot* snap, const RunStatus& st
   const ImGuiIO& io = ImGui::GetIO();
   const float W = io.DisplaySize.x, H = io.DisplaySize.y;
   rects_ = computeWorkbenchLayout(W, H, fonts_.scale);
-  if (snap != nullptr && !snap->stations.empty()) station_ = std::clamp(station_, 0, static_cast<int>(snap->stations.size()) - 1);
+  if (snap != nullptr && !snap->stations.empty()) {
+    const int n = static_cast<int>(snap->stations.size());
+    station_ = station_ < 0 ? n / 2 : std::clamp(station_, 0, n - 1);  // first look: the middle plane
+  }
   figureRenderer_.drawBackdrop(fbWidth, fbHeight, false);  // the panels cover the frame
   drawHullPanel(snap, fbWidth, fbHeight);
   drawRunPanel(snap, status, req);

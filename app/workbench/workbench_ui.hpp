@@ -72,6 +72,9 @@ class WorkbenchUi {
   bool camera_input = true;
   /// Case file shown in the case panel (load / save).
   std::string case_path;
+  /// Added to a snapshot's station x to place its plane on the hull figure (hull frame): the
+  /// ship run gives x in its translating frame, about the body centre.
+  double station_x_offset = 0;
   /// Experiment CSV path shown in the traces panel.
   std::string overlay_path;
 
@@ -97,7 +100,7 @@ class WorkbenchUi {
   bool showOverlay_ = true;
   float overlayShift_ = 0.f;  // s added to the experiment's time
   // Section view.
-  int station_ = 0;
+  int station_ = -1;  // index into the snapshot's stations; -1: not chosen yet
   bool showBlobs_ = true, showContours_ = true, autoRange_ = true;
   int bands_ = 11;
   float vmax_ = 1.f;

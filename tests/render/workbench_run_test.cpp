@@ -170,3 +170,29 @@ TEST(WorkbenchRun, Percentiles) {
   EXPECT_DOUBLE_EQ(wb::percentile({5, 1, 4, 2, 3}, 100), 5.0);
   EXPECT_DOUBLE_EQ(wb::percentile({0, 10}, 95), 9.5);
 }
+
+#if SSFSRVM_HAVE_SHIP_CASE
+// The real ship run behind the workbench's case panel: its table drives it, the runner steps it,
+// and pause answers within one step.
+TEST(WorkbenchRun, ShipCaseRunsThroughTheRunner) {
+  auto c = wb::makeShipCase();
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->kind(), "ship");
+  ASSERT_NE(c->table().find("numerics.t_end"), nullptr);
+  c->table().assign("numerics.t_end=0.2");
+  cs::Runner<cs::RunSnapshot> runner;
+  runner.start(c->makeRun({}));
+  ASSERT_TRUE(waitFor([&] { return runner.steps() >= 2; }, 20000ms));
+  const long atPause = runner.steps();
+  runner.pause();
+  ASSERT_TRUE(waitFor([&] { return runner.state() == cs::RunState::Paused; }, 20000ms));
+  EXPECT_LE(runner.steps() - atPause, 1);
+  const auto s = runner.latest();
+  ASSERT_TRUE(s);
+  EXPECT_FALSE(s->stations.empty());
+  EXPECT_EQ(s->trace.size(), static_cast<std::size_t>(s->step) + 1);
+  runner.resume();
+  ASSERT_TRUE(waitFor([&] { return runner.state() == cs::RunState::Finished; }, 60000ms));
+  EXPECT_NEAR(runner.latest()->t, 0.2, 1e-9);
+}
+#endif
