@@ -1,6 +1,8 @@
 ssfsrvm_add_gtest(test_solver_ship SOURCES test_equation_of_motion.cpp test_planes.cpp test_ship_run.cpp LIBS ssfsrvm_solver)
 # With the free-surface flow station: tens of seconds, so in the validation set.
 ssfsrvm_add_gtest(test_solver_ship_flow SOURCES test_ship_flow.cpp LIBS ssfsrvm_solver LABELS validation)
+target_include_directories(test_solver_ship_flow PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_compile_definitions(test_solver_ship_flow PRIVATE SSFSRVM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The ship case (solver/cases/ship_case): its source is with the case tests.
 ssfsrvm_add_gtest(test_solver_ship_case SOURCES ../cases/test_ship_case.cpp LIBS ssfsrvm_solver)
 target_include_directories(test_solver_ship_case PRIVATE ${CMAKE_SOURCE_DIR}/tests)

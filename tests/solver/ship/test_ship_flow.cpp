@@ -5,12 +5,16 @@
 
 #include <cmath>
 #include <numbers>
+#include <omp.h>
 
+#include "solver/analysis/decay.hpp"
+#include "solver/cases/ship_case.hpp"
 #include "solver/geometry/default_hull.hpp"
 #include "solver/geometry/hydrostatics.hpp"
 #include "solver/section/flow_station.hpp"
 #include "solver/section/forced_motion.hpp"
 #include "solver/ship/ship_run.hpp"
+#include "support/data_dir.hpp"
 
 using namespace ssfsrvm;
 using namespace ssfsrvm::ship;
@@ -136,4 +140,47 @@ TEST(ShipFlow, ReleasedUprightAtItsEquilibriumTheHullStays) {
   std::printf("flow stations: heave drift over 10 s %.3g m = %.4f %% of the draft\n", drift,
               100 * drift / h.model.calm.draft);
   EXPECT_LT(drift, 1e-3 * h.model.calm.draft);
+}
+
+TEST(ShipFlow, ResultsDoNotDependOnTheThreadCount) {
+  Hull h = defaultHull();
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    DriverSpec d;
+    d.stations = 8;
+    d.dt = 0.02;
+    d.initial_position = Eigen::Vector4d(0, 0, 8 * kDeg, 0.1 * kDeg);
+    ShipDriver drv(h.model, d, flow(h.hydro.waterline_beam, 1.6));
+    for (int n = 0; n < 25; ++n) drv.step();
+    return std::make_pair(drv.state().position, drv.state().velocity);
+  };
+  const auto one = run(1), two = run(2);
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_EQ(one.first, two.first);
+  EXPECT_EQ(one.second, two.second);
+}
+
+// KVLCC2 at 0 kn (SSPA 1:68, run 21338) through the shipped case file: the analyser on the computed
+// and on the measured decay, natural period over the first five cycles within 3 %. The damping is
+// printed, not checked: the inviscid stations radiate waves only (no eddy, friction or lift damping).
+TEST(ShipFlow, Kvlcc2NaturalPeriodMatchesTheSspaDecay) {
+  SSFSRVM_REQUIRE_DATA(measured, "experiments/kvlcc2_roll_decay_SSPA/model_test_21338.csv");
+  cases::ShipCase c;
+  cases::ParamTable t;
+  cases::declareShipCase(t, c);
+  t.loadFile(std::filesystem::path(SSFSRVM_SOURCE_DIR) / "assets/cases/kvlcc2_0kn.toml");
+  c.data_dir = ssfsrvm::test::dataDir().string();
+  c.t_end = 16.0;  // six periods: five full cycles after the first extremum
+  auto run = cases::makeShipRun(c, {});
+  while (!run->finished()) run->step();
+  const cases::RunSnapshot s = run->snapshot();
+  analysis::DecayRecord rec;
+  rec.source = "computed";
+  for (std::size_t i = 0; i < s.trace.size(); ++i) rec.t.push_back(s.trace[i].t), rec.phi.push_back(s.trace[i].position(Roll));
+  const auto computed = analysis::analyseDecay(rec).firstCycles(5);
+  const auto exp = analysis::analyseDecay(analysis::readDecayRecord(measured.string(), "time", "phi")).firstCycles(5);
+  std::printf("KVLCC2 0 kn, first 5 cycles: period %.4f s computed, %.4f s measured (%+.2f %%); zeta %.4f computed, "
+              "%.4f measured\n",
+              computed.period, exp.period, 100 * (computed.period / exp.period - 1), computed.zeta, exp.zeta);
+  EXPECT_NEAR(computed.period, exp.period, 0.03 * exp.period);
 }
