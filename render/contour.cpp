@@ -257,7 +257,7 @@ PlotFrame drawSectionFlow(ImDrawList* dl, ImVec2 pmin, ImVec2 pmax, const Sectio
   if (!(lv.vmax > 0.f)) lv.vmax = symmetricRange(fig.omega.v);
   const float legendW = fig.show_contours ? colourLegendWidth(lv, fonts) : 0.f;
   const PlotFrame f = drawPlotAxes(dl, pmin, pmax, fig.title, "y [m]", "z [m]", fig.y0, fig.y1, fig.z0, fig.z1, fonts,
-                                   true, true, legendW);
+                                   true, true, legendW, fig.opaque_fill);
   if (fig.show_contours) drawFilledContours(dl, f, fig.omega, lv);
 
   dl->PushClipRect(f.min, f.max, true);

@@ -57,6 +57,7 @@ struct SectionFlowFigure {
   float y0 = -1, y1 = 1, z0 = -1, z1 = 1;               // requested view (widened to equal scale)
   bool show_contours = true;
   bool show_blobs = true;
+  bool opaque_fill = true;  // see LinePlot::opaque_fill
   std::string legend_label = "[1/s]";  // the title says what
 };
 

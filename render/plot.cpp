@@ -119,7 +119,7 @@ bool seriesRange(const std::vector<PlotSeries>& series, double xlo, double xhi, 
 
 PlotFrame drawPlotAxes(ImDrawList* dl, ImVec2 pmin, ImVec2 pmax, const std::string& title, const std::string& xLabel,
                        const std::string& yLabel, double x0, double x1, double y0, double y1, const UiFonts& fonts,
-                       bool equalScale, bool xTickLabels, float rightReserve) {
+                       bool equalScale, bool xTickLabels, float rightReserve, bool opaqueFill) {
   const float s = fonts.scale;
   ImFont* font = regularFont(fonts);
   ImFont* bold = boldFont(fonts);
@@ -129,7 +129,7 @@ PlotFrame drawPlotAxes(ImDrawList* dl, ImVec2 pmin, ImVec2 pmax, const std::stri
   if (!(x1 > x0)) x1 = x0 + 1.0;
   if (!(y1 > y0)) y1 = y0 + 1.0;
 
-  dl->AddRectFilled(pmin, pmax, kCardBg, 4.f * s);
+  if (opaqueFill) dl->AddRectFilled(pmin, pmax, kCardBg, 4.f * s);
   dl->AddRect(pmin, pmax, kCardBorder, 4.f * s);
 
   const bool header = !title.empty() || !yLabel.empty();
@@ -167,7 +167,7 @@ PlotFrame drawPlotAxes(ImDrawList* dl, ImVec2 pmin, ImVec2 pmax, const std::stri
     dl->AddText(font, small, ImVec2(f.min.x + tw, pmin.y + pad + (fs - small)), kTextDim, yLabel.c_str());
   }
 
-  dl->AddRectFilled(f.min, f.max, kPlotBg);
+  if (opaqueFill) dl->AddRectFilled(f.min, f.max, kPlotBg);
   dl->PushClipRect(f.min, f.max, true);
   const std::vector<double> xt = ticks(f.x0, f.x1, xStep);
   const std::vector<double> yt = ticks(f.y0, f.y1, yStep);
@@ -327,7 +327,7 @@ PlotFrame drawLinePlot(ImDrawList* dl, ImVec2 pmin, ImVec2 pmax, const LinePlot&
                        PlotAxisView& y, const UiFonts& fonts) {
   resolveAxes(plot, x, y);
   const PlotFrame f = drawPlotAxes(dl, pmin, pmax, plot.title, plot.x_label, plot.y_label, x.lo, x.hi, y.lo, y.hi,
-                                   fonts, false, plot.show_x_tick_labels);
+                                   fonts, false, plot.show_x_tick_labels, 0.f, plot.opaque_fill);
   drawPlotSeries(dl, f, plot.series, fonts);
   if (plot.show_legend) drawPlotLegend(dl, f, plot.series, fonts);
   return f;

@@ -29,6 +29,9 @@ struct LinePlot {
   std::vector<PlotSeries> series;
   bool show_x_tick_labels = true;  // false in stacked plots that share the x axis below
   bool show_legend = true;
+  /// false: no card and plot-area fills (on a white panel they only cost fill rate, which a
+  /// software rasteriser pays for every pixel); the outlines stay.
+  bool opaque_fill = true;
 };
 
 /// The visible range of one axis; `autofit` recomputes it from the data every frame.
@@ -61,7 +64,7 @@ bool seriesRange(const std::vector<PlotSeries>& series, double xlo, double xhi, 
 PlotFrame drawPlotAxes(ImDrawList* dl, ImVec2 pmin, ImVec2 pmax, const std::string& title,
                        const std::string& xLabel, const std::string& yLabel, double x0, double x1, double y0,
                        double y1, const UiFonts& fonts, bool equalScale = false, bool xTickLabels = true,
-                       float rightReserve = 0.f);
+                       float rightReserve = 0.f, bool opaqueFill = true);
 
 /// Draws the curves of `plot` (decimated to min/max per pixel column when dense) into `frame`.
 void drawPlotSeries(ImDrawList* dl, const PlotFrame& frame, const std::vector<PlotSeries>& series,

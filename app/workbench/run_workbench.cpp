@@ -23,6 +23,7 @@
 #include <vector>
 
 #include <sys/resource.h>
+#include <time.h>
 
 namespace ssfsrvm::workbench {
 
@@ -168,7 +169,12 @@ int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindo
       return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
              1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
     };
-    double cpuAtStart = 0;
+    double cpuAtStart = 0, guiAtStart = 0;
+    auto guiThreadSeconds = [] {  // this (GUI) thread only: ImGui, panels, GL submission
+      timespec ts{};
+      clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+      return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+    };
     int fbW = 0, fbH = 0, counted = 0, exportCount = 0;
     bool shotTaken = false;
     std::shared_ptr<const cases::RunSnapshot> snap;
@@ -246,17 +252,18 @@ int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindo
       if (req.stop) runner.stop();
       if (o.bench_frames > 0) {
         frameMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-        if (frameMs.size() == 10) cpuAtStart = cpuSeconds();
+        if (frameMs.size() == 10) cpuAtStart = cpuSeconds(), guiAtStart = guiThreadSeconds();
         if (static_cast<int>(frameMs.size()) >= o.bench_frames + 10) {
           const std::vector<double> v(frameMs.begin() + 10, frameMs.end());  // the first frames compile shaders
           const auto s = runner.latest();
           const double cpuMs = 1e3 * (cpuSeconds() - cpuAtStart) / static_cast<double>(v.size());
+          const double guiMs = 1e3 * (guiThreadSeconds() - guiAtStart) / static_cast<double>(v.size());
           std::printf("bench-ui %dx%d, %zu frames while the run stepped (%ld steps, %s): frame time p50 %.2f ms, "
-                      "p95 %.2f ms, p99 %.2f ms, max %.2f ms (target < 33 ms); process CPU %.2f ms per frame "
-                      "(includes the worker's)\n",
+                      "p95 %.2f ms, p99 %.2f ms, max %.2f ms (target < 33 ms); CPU per frame: GUI thread %.2f ms, "
+                      "process %.2f ms (with llvmpipe's threads and the worker)\n",
                       fbW, fbH, v.size(), runner.steps(), state == cases::RunState::Running ? "running" : "ended",
                       percentile(v, 50), percentile(v, 95), percentile(v, 99), *std::max_element(v.begin(), v.end()),
-                      cpuMs);
+                      guiMs, cpuMs);
           break;
         }
       }

@@ -139,6 +139,7 @@ std::array<render::LinePlot, 4> tracePlots(const cases::TraceLog& trace) {
     plot.x_label = "t [s]";
     plot.show_x_tick_labels = k == 3;
     plot.show_legend = k == 0;  // one legend: computed against experiment
+    plot.opaque_fill = false;   // the panel is white already
     render::PlotSeries s;
     s.label = "computed";
     s.colour = colours[k];
@@ -469,6 +470,7 @@ void WorkbenchUi::drawSectionPanel(const cases::RunSnapshot* snap) {
       render::SectionFlowFigure& f = cachedFigure_;
       f.show_blobs = showBlobs_;
       f.show_contours = showContours_;
+      f.opaque_fill = false;
       if (autoRange_) {
         f.levels.vmax = render::symmetricRange(f.omega.v, 1e-3f);
         vmax_ = f.levels.vmax;
