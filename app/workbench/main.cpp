@@ -72,6 +72,14 @@ int main(int argc, char** argv) {
       hullOnly.vsync = !noVsync;
       if (demo) return workbench::runWorkbench(render::makeDemoHullFigure(2), hullOnly);
     }
+    std::unique_ptr<workbench::RunCase> runCase = synthetic ? nullptr : workbench::makeShipCase();
+    const bool shipRun = runCase != nullptr;
+    if (!runCase) runCase = workbench::makeSyntheticCase();
+    if (!casePath.empty()) runCase->table().loadFile(casePath);
+    for (const std::string& a : caseSets) runCase->table().assign(a, "--case-set");
+    // A run case file names its own hull: the 3-D view shows that one.
+    if (shipRun && (!casePath.empty() || !caseSets.empty())) runCase->hullInput(hull, cond);
+
     const app::ResolvedHull r = app::resolveHull(hull, cond);
     cases::HullReportOptions opt;
     opt.condition = r.condition;
@@ -81,24 +89,19 @@ int main(int argc, char** argv) {
     render::HullFigure figure = app::hullFigure(r.loaded.mesh, rep);
     if (hullOnlyMode) return workbench::runWorkbench(std::move(figure), hullOnly);
 
-    std::unique_ptr<workbench::RunCase> runCase = synthetic ? nullptr : workbench::makeShipCase();
-    if (!runCase) {
-      runCase = workbench::makeSyntheticCase();
-      // Put the test double's stations on this hull.
-      const auto& box = r.loaded.report.bounds;
-      if (box.hi.x() > box.lo.x()) {
-        auto set = [&](const char* key, double v) { runCase->table().setFromText(key, std::to_string(v), "hull"); };
-        set("synthetic.x_aft", box.lo.x());
-        set("synthetic.length", box.hi.x() - box.lo.x());
-        set("synthetic.beam", box.hi.y() - box.lo.y());
-        set("synthetic.draft", rep.floating ? rep.position.draft : 0.4 * (box.hi.z() - box.lo.z()));
-      }
+    const auto& box = r.loaded.report.bounds;
+    if (!shipRun && box.hi.x() > box.lo.x() && casePath.empty()) {
+      // Put the test double's stations on this hull (a case file's values win).
+      auto set = [&](const char* key, double v) { runCase->table().setFromText(key, std::to_string(v), "hull"); };
+      set("synthetic.x_aft", box.lo.x());
+      set("synthetic.length", box.hi.x() - box.lo.x());
+      set("synthetic.beam", box.hi.y() - box.lo.y());
+      set("synthetic.draft", rep.floating ? rep.position.draft : 0.4 * (box.hi.z() - box.lo.z()));
+      for (const std::string& a : caseSets) runCase->table().assign(a, "--case-set");
     }
     // The ship run's x is about its body centre; the middle of the mesh's length is the nearest
     // guess the snapshot allows (exact for a centre at midships).
-    const double xOffset = runCase->kind() == "ship" ? 0.5 * (r.loaded.report.bounds.lo.x() + r.loaded.report.bounds.hi.x()) : 0.0;
-    if (!casePath.empty()) runCase->table().loadFile(casePath);
-    for (const std::string& a : caseSets) runCase->table().assign(a, "--case-set");
+    const double xOffset = shipRun ? 0.5 * (box.lo.x() + box.hi.x()) : 0.0;
 
     if (headlessMode) {
       headless.width = w, headless.height = h;

@@ -34,6 +34,12 @@ class ShipRunCase final : public RunCase {
   std::unique_ptr<cases::Simulation<cases::RunSnapshot>> makeRun(const std::filesystem::path& out) override {
     return cases::makeShipRun(case_, out);
   }
+  bool hullInput(cases::HullSource& hull, cases::ConditionInput& condition) const override {
+    hull = case_.hull;
+    if (!hull.hull.empty()) hull.hull = cases::resolveHullPath(case_).string();
+    condition = case_.condition;
+    return true;
+  }
 
  private:
   cases::ShipCase case_;

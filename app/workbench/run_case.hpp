@@ -1,6 +1,7 @@
 #pragma once
 // What the workbench runs: a case whose parameters live in a ParamTable (the case panel is
 // generated from it, loaded from and saved to TOML) and which makes a Simulation<RunSnapshot>.
+#include "solver/cases/hull_input.hpp"
 #include "solver/cases/params.hpp"
 #include "solver/cases/run_snapshot.hpp"
 #include "solver/cases/runner.hpp"
@@ -19,6 +20,9 @@ class RunCase {
   virtual cases::ParamTable& table() = 0;
   /// A new run of the present parameters; `out_dir` empty: the run writes nothing.
   virtual std::unique_ptr<cases::Simulation<cases::RunSnapshot>> makeRun(const std::filesystem::path& out_dir) = 0;
+  /// The hull and condition the case runs, for the 3-D view (path resolved as the run does);
+  /// false: the case has none of its own.
+  virtual bool hullInput(cases::HullSource& /*hull*/, cases::ConditionInput& /*condition*/) const { return false; }
 };
 
 /// The synthetic roll decay (synthetic_run.hpp).

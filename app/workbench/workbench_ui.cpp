@@ -170,7 +170,7 @@ render::SectionFlowFigure sectionFigure(const section::StationView& v, double be
     b = yhi > ylo ? yhi - ylo : 1.0;
     d = zlo < 0 ? -zlo : 0.5 * b;
   }
-  const double y0 = -1.6 * b, y1 = 1.6 * b, z0 = -d - 0.9 * b, z1 = 0.45 * b;
+  const double y0 = -1.5 * b, y1 = 1.5 * b, z0 = -d - 0.6 * b, z1 = 0.4 * b;  // room for the wake below the bilges
   f.y0 = static_cast<float>(y0), f.y1 = static_cast<float>(y1), f.z0 = static_cast<float>(z0), f.z1 = static_cast<float>(z1);
   const section::VorticityGrid g = section::vorticityOnGrid(v, y0, y1, z0, z1, ny, nz);
   f.omega.x0 = g.y0, f.omega.y0 = g.z0, f.omega.dx = g.dy, f.omega.dy = g.dz;
@@ -494,7 +494,7 @@ void WorkbenchUi::drawTracesPanel(const cases::RunSnapshot* snap) {
     ImGui::SameLine();
     char path[512];
     std::snprintf(path, sizeof path, "%s", overlay_path.c_str());
-    ImGui::SetNextItemWidth(std::max(80.f, ImGui::GetContentRegionAvail().x - 250.f * fonts_.scale));
+    ImGui::SetNextItemWidth(std::max(80.f, ImGui::GetContentRegionAvail().x - 320.f * fonts_.scale));
     if (ImGui::InputText("##overlay", path, sizeof path)) overlay_path = path;
     ImGui::SameLine();
     if (ImGui::SmallButton("Load CSV")) {
@@ -514,6 +514,9 @@ void WorkbenchUi::drawTracesPanel(const cases::RunSnapshot* snap) {
     ImGui::SameLine();
     ImGui::SetNextItemWidth(70.f * fonts_.scale);
     ImGui::DragFloat("shift [s]", &overlayShift_, 0.01f, -1e4f, 1e4f, "%.2f");
+    ImGui::SameLine();
+    ImGui::Checkbox("invert", &overlayInvert_);  // the record's heel sign may be the other way
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("plot the experiment's roll with the opposite sign");
 
     cases::TraceLog empty;
     std::array<render::LinePlot, 4> plots = tracePlots(snap != nullptr ? snap->trace : empty);
@@ -530,6 +533,8 @@ void WorkbenchUi::drawTracesPanel(const cases::RunSnapshot* snap) {
       o.x = overlay_.t;
       for (float& t : o.x) t += overlayShift_;
       o.y = overlay_.roll_deg;
+      if (overlayInvert_)
+        for (float& v : o.y) v = -v;
       o.colour = render::Rgba{0.15f, 0.15f, 0.18f, 0.9f};
       o.width = 1.3f;
       o.dashed = true;

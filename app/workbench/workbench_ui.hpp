@@ -98,6 +98,7 @@ class WorkbenchUi {
   std::string message_;
   TraceOverlay overlay_;
   bool showOverlay_ = true;
+  bool overlayInvert_ = false;
   float overlayShift_ = 0.f;  // s added to the experiment's time
   // Section view.
   int station_ = -1;  // index into the snapshot's stations; -1: not chosen yet
