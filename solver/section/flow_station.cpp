@@ -47,7 +47,8 @@ class FlowStation final : public StationModel {
 public:
   explicit FlowStation(const StationSpec& spec) : spec_(spec) {
     if (spec.viscous)
-      throw InputError("station", "the viscous (random vortex) station is not available in this build");
+      throw InputError("station viscous", "the random vortex method is not coupled to the free-surface station yet "
+                                          "(solver/section/README.md, issue 4); use viscous = false");
     rebuild(nullptr);
     eta_ = VectorXd::Zero(static_cast<Eigen::Index>(flow_->surfaceSize()));
     phi_ = eta_;

@@ -13,7 +13,12 @@
 // psi_def(s) = int_0^s V_n ds (s from the starboard waterline: the fluid is on the right of that
 // traversal, so d psi / ds is the flux into the fluid), with its constant chosen so
 // that the end values are opposite (the net flux of a growing section leaves equally to both
-// sides). A section that appears or vanishes has no rate (the step it happens in is a jump).
+// sides). A section that appears or vanishes has no rate (the step it happens in is a jump). The
+// rate of change of that deformation velocity is not put into the acceleration potential (phi_t's
+// body condition): the pressure of a steadily deforming section is right, the transient of its
+// onset is not.
+// Viscous mode (StationSpec::viscous): not implemented yet; makeFlowStation throws InputError
+// (see solver/section/README.md, "Not done (issue 4)").
 // Loops: one loop piercing the surface is the body; loops entirely above z = 0 are dry and only
 // drawn; a submerged loop or a second piercing loop throws InputError (the Cauchy domain has one
 // body chain).

@@ -40,7 +40,7 @@ expect_bad(section_decay_no_kg "--kg: give the height of G" section decay --shap
 expect_bad(section_decay_unstable "--kg: the section is unstable" section decay --shape rectangle --beam 0.5 --draft 1 --kg 1.5 --gyradius 0.3)
 
 # `section cylinder`: a very short, coarse run checks the interface (the numbers: test_solver_section_vortex_validation).
-execute_process(COMMAND ${EXE} section cylinder --re 550 --t-end 1 --seeds 1 --panels 64 --dt 0.05 --t-step 0.5 --json
+execute_process(COMMAND ${EXE} section cylinder --re 550 --t-end 1.5 --seeds 1 --panels 64 --dt 0.05 --t-step 0.5 --json
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(SEND_ERROR "section cylinder: exit code ${rc}: ${err}")

@@ -3,4 +3,5 @@ target_sources(ssfsrvm_solver PRIVATE
   blob_cloud.cpp
   mapped_rvm.cpp
   cylinder.cpp
+  oscillating_plate.cpp
 )

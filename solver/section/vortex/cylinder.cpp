@@ -41,7 +41,14 @@ CylinderResult runImpulsiveCylinder(const CylinderSpec& c) {
     for (std::size_t g = 0; g < r.T.size(); ++g) {
       const int n = static_cast<int>(std::lround(r.T[g] / r.dt));
       const int a = std::max(0, n - half), b = std::min(steps, n + half);
-      cd[g].push_back(-(ix[static_cast<std::size_t>(b)] - ix[static_cast<std::size_t>(a)]) / ((b - a) * r.dt));
+      // Least-squares slope of I_x over the window (less noisy than the end points' difference).
+      double st = 0, si = 0, stt = 0, sti = 0;
+      const double cnt = b - a + 1;
+      for (int q = a; q <= b; ++q) {
+        const double tq = q * r.dt, iq = ix[static_cast<std::size_t>(q)];
+        st += tq, si += iq, stt += tq * tq, sti += tq * iq;
+      }
+      cd[g].push_back(-(cnt * sti - st * si) / (cnt * stt - st * st));
     }
     blobs += static_cast<double>(m.size());
     r.budget_residual = std::max(r.budget_residual, std::abs(m.budget().residual()));

@@ -3,7 +3,9 @@
 // method of mapped_rvm.hpp: radius R = 1 m, speed U = 1 m/s from t = 0, nu = 2 U R / Re (Re on the
 // diameter), no free surface; the irrotational part by the circle theorem. T = U t / R.
 // Drag from the vortex impulse, Cd = D / (rho U^2 R) = -(dI_x/dt) / (U^2 R) (no body-volume term:
-// U is constant after t = 0), dI_x/dt by a central difference over +-window/2 in T.
+// U is constant after t = 0), dI_x/dt by the least-squares slope of I_x(t) over +-window/2 in T
+// (a window of 1 biases a parabola-like Cd(T) by (window^2 / 12) Cd'' / 2 ~ 1-2% here, and cuts
+// the random-walk noise of the slope by window^1.5).
 #include <cstdint>
 #include <vector>
 
@@ -19,7 +21,7 @@ struct CylinderSpec {
   int panels = 0;         // 0: from Re (see cylinder.cpp)
   double dt = 0;          // in T; 0: from Re
   double core = 0;        // in R; 0: the panel length
-  double window = 0.4;    // in T, for dI/dt
+  double window = 1.0;    // in T, for dI/dt
   double t_step = 0.25;   // output grid in T
 };
 

@@ -84,7 +84,7 @@ double MappedRvm::addedMass(double rho, bool normal) const {
 }
 
 void MappedRvm::velocities(cplx w_inf, const std::vector<cplx>& zeta, std::vector<cplx>& w_blobs,
-                           const std::vector<cplx>& wall, std::vector<cplx>& w_wall) const {
+                           const std::vector<cplx>& wall, std::vector<cplx>& w_wall, bool at_blobs) const {
   const std::size_t n = zeta.size();
   fast::BlobSet src;
   src.reserve(2 * n);
@@ -97,7 +97,9 @@ void MappedRvm::velocities(cplx w_inf, const std::vector<cplx>& zeta, std::vecto
     src.push_back(im.real(), im.imag(), -gamma_[j], cz);
   }
   fast::PointSet tg;
-  for (cplx c : zeta) tg.push_back(c.real(), c.imag());
+  const std::size_t nb = at_blobs ? n : 0;  // targets: the blobs (or none), then the wall points
+  if (at_blobs)
+    for (cplx c : zeta) tg.push_back(c.real(), c.imag());
   for (cplx c : wall) tg.push_back(c.real(), c.imag());
   fast::Velocity vel;
   if (n > 0) {
@@ -110,8 +112,8 @@ void MappedRvm::velocities(cplx w_inf, const std::vector<cplx>& zeta, std::vecto
   auto wzeta = [&](std::size_t i, cplx p) {
     return cplx(vel.u[i], -vel.v[i]) + w_inf - std::conj(w_inf) * R_ * R_ / (p * p);
   };
-  w_blobs.resize(n);
-  for (std::size_t j = 0; j < n; ++j) {
+  w_blobs.resize(nb);
+  for (std::size_t j = 0; j < nb; ++j) {
     cplx w = wzeta(j, zeta[j]) / dz[j];
     if (s_.shape == MappedShape::Plate) {
       // Routh's self-term of a vortex in a mapped plane; |z'| floored at 0.1 next to the tips,
@@ -123,14 +125,14 @@ void MappedRvm::velocities(cplx w_inf, const std::vector<cplx>& zeta, std::vecto
     w_blobs[j] = w;
   }
   w_wall.resize(wall.size());
-  for (std::size_t k = 0; k < wall.size(); ++k) w_wall[k] = wzeta(n + k, wall[k]);
+  for (std::size_t k = 0; k < wall.size(); ++k) w_wall[k] = wzeta(nb + k, wall[k]);
 }
 
 std::vector<cplx> MappedRvm::velocityAt(const std::vector<cplx>& z, cplx w_inf) const {
   std::vector<cplx> zeta, wb, ww;
   for (cplx p : z) zeta.push_back(outside(p));
   std::vector<cplx> out;
-  velocities(w_inf, zeta_, wb, zeta, ww);
+  velocities(w_inf, zeta_, wb, zeta, ww, false);
   for (std::size_t k = 0; k < z.size(); ++k) out.push_back(ww[k] / dmap(zeta[k]));
   return out;
 }
@@ -151,13 +153,36 @@ void MappedRvm::step(cplx v0, cplx v1) {
   const double dth = 2 * kPi / N;
   for (int k = 0; k < N; ++k) zeta_.push_back(birth_[static_cast<std::size_t>(k)]), gamma_.push_back(0.0);
   std::vector<cplx> wb, ww;
+  velocities(-std::conj(v0), zeta_, wb, mid_, ww, false);  // the new blobs are still zero
+  std::vector<double> slip(static_cast<std::size_t>(N)), pass1(static_cast<std::size_t>(N));
+  for (int k = 0; k < N; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    slip[kk] = (ww[kk] * (I * mid_[kk] / R_)).real();
+  }
   for (int pass = 0; pass < 2; ++pass) {
-    velocities(-std::conj(v0), zeta_, wb, mid_, ww);
     for (int k = 0; k < N; ++k) {
       const auto kk = static_cast<std::size_t>(k);
-      const double slip = (ww[kk] * (I * mid_[kk] / R_)).real();
       const double h = std::abs(birth_[kk]) - R_;
-      gamma_[old + kk] += slip * R_ * dth / std::erf(h / zetaCore(birth_[kk]));
+      pass1[kk] = slip[kk] * R_ * dth / std::erf(h / zetaCore(birth_[kk]));
+      gamma_[old + kk] += pass1[kk];
+    }
+    if (pass == 1) break;
+    // The slip left: add the first pass's blobs (with their images) to it, directly (N x N).
+    for (int k = 0; k < N; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      const cplx p = mid_[kk], t = I * p / R_;
+      cplx w = 0;
+      for (int l = 0; l < N; ++l) {
+        const auto ll = static_cast<std::size_t>(l);
+        const cplx q = birth_[ll], qi = R_ * R_ / std::conj(q);
+        const double c = zetaCore(q);
+        auto kern = [&](cplx src) {
+          const cplx d = p - src;
+          return (1.0 - std::exp(-std::norm(d) / (c * c))) / (2 * kPi * I * d);
+        };
+        w += pass1[ll] * (kern(q) - kern(qi));
+      }
+      slip[kk] += (w * t).real();
     }
   }
   double sum = 0;

@@ -103,7 +103,7 @@ private:
   cplx outside(cplx z) const;  // the root with |zeta| >= R  // the root nearest `near`, reflected into |zeta| >= R
   // w at the blobs (physical) and the zeta-plane w at `wall` points.
   void velocities(cplx w_inf, const std::vector<cplx>& zeta, std::vector<cplx>& w_blobs,
-                  const std::vector<cplx>& wall, std::vector<cplx>& w_wall) const;
+                  const std::vector<cplx>& wall, std::vector<cplx>& w_wall, bool at_blobs = true) const;
   void merge();
   double zetaCore(cplx zeta) const;
 

@@ -10,3 +10,7 @@ ssfsrvm_add_gtest(test_solver_section_vortex_validation
   LIBS ssfsrvm_solver
   LABELS validation)
 target_include_directories(test_solver_section_vortex_validation PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+
+# The convergence study of the impulsive cylinder (not a test; `--target bench_vortex_cylinder`).
+add_executable(bench_vortex_cylinder EXCLUDE_FROM_ALL bench_vortex_cylinder.cpp)
+target_link_libraries(bench_vortex_cylinder PRIVATE ssfsrvm_solver ssfsrvm_warnings)
