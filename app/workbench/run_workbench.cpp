@@ -191,7 +191,7 @@ int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindo
       ImGui::NewFrame();
       snap = runner.latest();  // a pointer copy under the runner's short lock; drawn without one
       const RunStatus st{runner.state(), runner.error()};
-      UiRequests req = ui.draw(snap.get(), st, fbW, fbH);
+      UiRequests req = ui.draw(snap, st, fbW, fbH);
       ImGui::Render();
       imguiRenderer.render(ImGui::GetDrawData());
       return req;
@@ -312,7 +312,8 @@ int runHeadless(render::HullFigure hull, RunCase& runCase, const HeadlessOptions
   auto emit = [&](const cases::RunSnapshot& s, const std::string& finalName) {
     const auto r0 = Clock::now();
     // Two frames first: ImGui's first frame differs (focus, sizes); later frames are steady.
-    const render::Image img = off.render([&] { ui.draw(&s, status, o.width, o.height); }, written == 0 ? 2 : 1);
+    const auto shared = std::make_shared<const cases::RunSnapshot>(s);
+    const render::Image img = off.render([&] { ui.draw(shared, status, o.width, o.height); }, written == 0 ? 2 : 1);
     renderMs += std::chrono::duration<double, std::milli>(Clock::now() - r0).count();
     if (!finalName.empty()) {
       render::writePng(img, (std::filesystem::path(o.out_dir) / finalName).string());

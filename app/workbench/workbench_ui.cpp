@@ -170,7 +170,7 @@ render::SectionFlowFigure sectionFigure(const section::StationView& v, double be
     b = yhi > ylo ? yhi - ylo : 1.0;
     d = zlo < 0 ? -zlo : 0.5 * b;
   }
-  const double y0 = -1.5 * b, y1 = 1.5 * b, z0 = -d - 0.6 * b, z1 = 0.4 * b;  // room for the wake below the bilges
+  const double y0 = -1.5 * b, y1 = 1.5 * b, z0 = -d - 0.6 * b, z1 = 0.55 * b;  // room for the wake below the bilges
   f.y0 = static_cast<float>(y0), f.y1 = static_cast<float>(y1), f.z0 = static_cast<float>(z0), f.z1 = static_cast<float>(z1);
   const section::VorticityGrid g = section::vorticityOnGrid(v, y0, y1, z0, z1, ny, nz);
   f.omega.x0 = g.y0, f.omega.y0 = g.z0, f.omega.dx = g.dy, f.omega.dy = g.dz;
@@ -225,8 +225,23 @@ void WorkbenchUi::updateActiveStations(const cases::RunSnapshot* snap) {
   ++hull_.revision;
 }
 
-UiRequests WorkbenchUi::draw(const cases::RunSnapshot* snap, const RunStatus& status, int fbWidth, int fbHeight) {
+UiRequests WorkbenchUi::draw(const std::shared_ptr<const cases::RunSnapshot>& shared, const RunStatus& status, int fbWidth,
+                             int fbHeight) {
   UiRequests req;
+  const cases::RunSnapshot* snap = shared.get();
+  if (snap != nullptr) {
+    // A new run (time went back): forget the old one's snapshots.
+    if (!history_.empty() && (snap->t < history_.back()->t || snap->case_name != history_.back()->case_name)) history_.clear();
+    if (history_.empty() || snap->t >= history_.back()->t + history_every || (snap->step == snap->steps && history_.back() != shared)) {
+      history_.push_back(shared);
+      if (history_.size() > history_max) {  // thin out evenly: drop every second one
+        std::vector<std::shared_ptr<const cases::RunSnapshot>> kept;
+        for (std::size_t i = 0; i < history_.size(); i += 2) kept.push_back(history_[i]);
+        history_.swap(kept);
+        history_every *= 2.0;
+      }
+    }
+  }
   const ImGuiIO& io = ImGui::GetIO();
   const float W = io.DisplaySize.x, H = io.DisplaySize.y;
   rects_ = computeWorkbenchLayout(W, H, fonts_.scale);
@@ -423,10 +438,31 @@ void WorkbenchUi::drawCasePanel(const RunStatus& status) {
   ImGui::End();
 }
 
-void WorkbenchUi::drawSectionPanel(const cases::RunSnapshot* snap) {
+void WorkbenchUi::drawSectionPanel(const cases::RunSnapshot* liveSnap) {
   placeWindow(rects_.section);
   if (ImGui::Begin("Section flow  \xC2\xB7  seen from ahead, +y (port) to the right###Section", nullptr,
                    kPanel | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
+    // Time slider over the kept snapshots; "live" follows the run.
+    const int nh = static_cast<int>(history_.size());
+    ImGui::Checkbox("live", &live_);
+    ImGui::SameLine();
+    ImGui::BeginDisabled(live_ || nh < 2);
+    ImGui::SetNextItemWidth(std::max(80.f, ImGui::GetContentRegionAvail().x - 60.f * fonts_.scale));
+    if (live_ || nh == 0) historyIndex_ = std::max(0, nh - 1);
+    historyIndex_ = std::clamp(historyIndex_, 0, std::max(0, nh - 1));
+    // A slider over time, not over the index: its look must not depend on how many snapshots
+    // were kept (the window keeps more than a headless run that draws every 0.1 s).
+    const float tFirst = nh > 0 ? static_cast<float>(history_.front()->t) : 0.f;
+    const float tLast = nh > 0 ? static_cast<float>(history_.back()->t) : 1.f;
+    float tPick = nh > 0 ? static_cast<float>(history_[static_cast<std::size_t>(historyIndex_)]->t) : 0.f;
+    if (ImGui::SliderFloat("time", &tPick, tFirst, std::max(tLast, tFirst + 1e-6f), "t = %.3f s") && nh > 0) {
+      const auto it = std::lower_bound(history_.begin(), history_.end(), static_cast<double>(tPick),
+                                       [](const auto& h, double t) { return h->t < t; });
+      historyIndex_ = static_cast<int>(std::min<std::ptrdiff_t>(it - history_.begin(), nh - 1));
+    }
+    ImGui::EndDisabled();
+    const cases::RunSnapshot* snap = live_ || nh == 0 ? liveSnap : history_[static_cast<std::size_t>(historyIndex_)].get();
+    if (snap != nullptr && !snap->stations.empty()) station_ = std::clamp(station_, 0, static_cast<int>(snap->stations.size()) - 1);
     const int n = snap != nullptr ? static_cast<int>(snap->stations.size()) : 0;
     ImGui::SetNextItemWidth(190.f * fonts_.scale);
     char current[64] = "none";

@@ -15,6 +15,7 @@
 #include "solver/cases/runner.hpp"
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -61,8 +62,9 @@ class WorkbenchUi {
               int msaaSamples = 4);
 
   /// Draws backdrop, 3-D view and panels; call between ImGui::NewFrame and ImGui::Render.
-  /// `snap` may be null (nothing run yet).
-  UiRequests draw(const cases::RunSnapshot* snap, const RunStatus& status, int fbWidth, int fbHeight);
+  /// `snap` may be null (nothing run yet). Snapshots are kept (every `history_every` s of
+  /// simulated time, at most `history_max`) for the section view's time slider.
+  UiRequests draw(const std::shared_ptr<const cases::RunSnapshot>& snap, const RunStatus& status, int fbWidth, int fbHeight);
 
   [[nodiscard]] const PanelRects& rects() const { return rects_; }
   /// The experiment for the roll plot, shifted so its largest heel is at t = 0.
@@ -70,6 +72,8 @@ class WorkbenchUi {
   void setMessage(std::string m) { message_ = std::move(m); }
   /// false: mouse input does not move the camera (tests, headless).
   bool camera_input = true;
+  double history_every = 0.05;
+  std::size_t history_max = 400;
   /// Case file shown in the case panel (load / save).
   std::string case_path;
   /// Added to a snapshot's station x to place its plane on the hull figure (hull frame): the
@@ -109,6 +113,10 @@ class WorkbenchUi {
   long cachedStep_ = -1;
   int cachedStation_ = -1;
   render::SectionFlowFigure cachedFigure_;
+  // Snapshot history for the time slider.
+  std::vector<std::shared_ptr<const cases::RunSnapshot>> history_;
+  bool live_ = true;
+  int historyIndex_ = 0;
   // Traces.
   render::PlotAxisView time_;
   std::array<render::PlotAxisView, 4> traceY_;
