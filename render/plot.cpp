@@ -152,7 +152,7 @@ PlotFrame drawPlotAxes(ImDrawList* dl, ImVec2 pmin, ImVec2 pmax, const std::stri
       f.x0 = cx - 0.5 * pw / k, f.x1 = cx + 0.5 * pw / k;
       f.y0 = cy - 0.5 * ph / k, f.y1 = cy + 0.5 * ph / k;
     }
-    const float minGapY = std::max(1.6f * small, 18.f * s);
+    const float minGapY = std::max(1.1f * small, 13.f * s);  // short stacked plots still get two labels
     yStep = detail::niceStep(minGapY * (f.y1 - f.y0) / ph);
     const float minGapX = textSize(font, small, formatTick(std::max(std::abs(f.x0), std::abs(f.x1)), 0.01)).x + 14.f * s;
     xStep = detail::niceStep(minGapX * (f.x1 - f.x0) / pw);
