@@ -196,3 +196,36 @@ TEST(WorkbenchRun, ShipCaseRunsThroughTheRunner) {
   EXPECT_NEAR(runner.latest()->t, 0.2, 1e-9);
 }
 #endif
+
+// Export helpers behind the PNG and CSV buttons.
+TEST(WorkbenchRun, CropAndTracesCsv) {
+  ssfsrvm::render::Image img(10, 6, {10, 20, 30, 255});
+  img.set(4, 2, {200, 0, 0, 255});
+  const auto c = wb::cropImage(img, {2.f, 1.f, 4.f, 3.f}, 1.f);
+  ASSERT_EQ(c.width, 4);
+  ASSERT_EQ(c.height, 3);
+  EXPECT_EQ(c.at(2, 1).r, 200);
+  const auto hi = wb::cropImage(img, {1.f, 0.5f, 2.f, 1.f}, 2.f);  // HiDPI: 2 pixels per unit
+  EXPECT_EQ(hi.width, 4);
+  EXPECT_EQ(hi.height, 2);
+  const auto clipped = wb::cropImage(img, {8.f, 4.f, 10.f, 10.f}, 1.f);
+  EXPECT_EQ(clipped.width, 2);
+  EXPECT_EQ(clipped.height, 2);
+
+  wb::SyntheticCase sc;
+  sc.t_end = 0.05;
+  sc.step_delay_ms = 0;
+  auto sim = wb::makeSyntheticRun(sc);
+  while (!sim->finished()) sim->step();
+  const auto p = std::filesystem::temp_directory_path() / "ssfsrvm_traces_export.csv";
+  wb::writeTracesCsv(sim->snapshot().trace, p.string());
+  std::ifstream in(p);
+  std::string header, first;
+  std::getline(in, header);
+  std::getline(in, first);
+  EXPECT_EQ(header, "t,sway,heave,roll_deg,pitch_deg");
+  EXPECT_NE(first.find(",10"), std::string::npos) << first;  // roll starts at 10 deg
+  int rows = 1;
+  for (std::string l; std::getline(in, l);) ++rows;
+  EXPECT_EQ(rows, 6);  // t = 0 and five steps
+}
