@@ -268,6 +268,10 @@ public:
   }
 
   void step() override {
+#ifdef _OPENMP
+    // The thread count is per calling thread in OpenMP: set it on the thread that steps (the runner's worker).
+    if (case_.threads > 0) omp_set_num_threads(case_.threads);
+#endif
     try {
       driver_->step();
     } catch (const std::exception& e) {

@@ -126,20 +126,26 @@ TEST(ShipFlow, InviscidNaturalRollPeriodFollowsStiffnessAndAddedInertia) {
 TEST(ShipFlow, ReleasedUprightAtItsEquilibriumTheHullStays) {
   Hull h = defaultHull();
   DriverSpec d;
-  d.stations = 12;
+  d.stations = 21;  // as the default case: the strip equilibrium is then within 0.1 % of the mesh draft
   d.spacing = geometry::Spacing::Cosine;
   d.dt = 0.02;
   const Eigen::Vector2d eq = stripEquilibrium(h.model, d, kRho);
   d.initial_position = Eigen::Vector4d(0, eq(0), 0, eq(1));
   ShipDriver drv(h.model, d, flow(h.hydro.waterline_beam, 1.6));
-  double drift = 0;
+  double drift = 0, about_eq = 0;
   while (drv.time() < 10.0 - 1e-9) {
     drv.step();
-    drift = std::max(drift, std::abs(drv.state().position(Heave) - eq(0)));
+    drift = std::max(drift, std::abs(drv.state().position(Heave)));  // from the mesh's hydrostatic draft
+    about_eq = std::max(about_eq, std::abs(drv.state().position(Heave) - eq(0)));
   }
-  std::printf("flow stations: heave drift over 10 s %.3g m = %.4f %% of the draft\n", drift,
+  std::printf("flow stations: strip equilibrium %.3g m from the mesh draft, heave drift about it %.3g m\n", eq(0), about_eq);
+  std::printf("flow stations: max |heave| from the hydrostatic draft over 10 s %.3g m = %.4f %% of the draft\n", drift,
               100 * drift / h.model.calm.draft);
-  EXPECT_LT(drift, 1e-3 * h.model.calm.draft);
+  // The flow keeps the hull where it was released; the release point is the strip model's own equilibrium,
+  // which differs from the mesh draft by the strip quadrature (0.13 % of the draft with 21 cosine
+  // strips; 0.06 % with 40, test_ship_run.cpp).
+  EXPECT_LT(about_eq, 1e-3 * h.model.calm.draft);
+  EXPECT_LT(drift, 2e-3 * h.model.calm.draft);
 }
 
 TEST(ShipFlow, ResultsDoNotDependOnTheThreadCount) {

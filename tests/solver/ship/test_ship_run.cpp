@@ -83,11 +83,11 @@ TEST(ShipDriver, StripEquilibriumIsCloseToTheMeshHydrostaticsAndAReleasedHullSta
   double drift = 0, roll = 0, sway = 0;
   while (drv.time() < 10.0 - 1e-9) {
     drv.step();
-    drift = std::max(drift, std::abs(drv.state().position(Heave) - eq(0)));
+    drift = std::max(drift, std::abs(drv.state().position(Heave)));  // from the mesh's hydrostatic draft
     roll = std::max(roll, std::abs(drv.state().position(Roll)));
     sway = std::max(sway, std::abs(drv.state().position(Sway)));
   }
-  std::printf("released upright at the strip equilibrium: max heave drift over 10 s %.3g m (%.4f %% of the draft)\n",
+  std::printf("released upright at the strip equilibrium: max |heave| from the hydrostatic draft over 10 s %.3g m (%.4f %% of the draft)\n",
               drift, 100 * drift / draft);
   EXPECT_LT(drift, 1e-3 * draft);
   EXPECT_LT(roll, 1e-6);
