@@ -122,6 +122,8 @@ ShipDriver::ShipDriver(ShipModel model, DriverSpec spec, StationFactory factory)
   body_.g = model_.calm.rotation() * (model_.gravity_centre - model_.centre);
   state_.position = spec_.initial_position;
   state_.velocity = spec_.initial_velocity;
+  for (int k = 0; k < 4; ++k)
+    if (!spec_.free[static_cast<std::size_t>(k)]) state_.velocity(k) = 0;  // a held DOF does not move
 
   if (spec_.speed > 0) {
     PlaneSpec ps;
