@@ -13,27 +13,6 @@ endif()
 add_library(ssfsrvm_workbench_ui STATIC workbench_ui.cpp run_case.cpp synthetic_run.cpp)
 target_include_directories(ssfsrvm_workbench_ui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/../..")
 target_link_libraries(ssfsrvm_workbench_ui PUBLIC ssfsrvm_render ssfsrvm_solver Threads::Threads PRIVATE ssfsrvm_warnings)
-# The ship run is wired in once the solver builds it (solver/cases/ship_case.cpp in its sources)
-# and, in a git checkout, the file is committed: a file still being written in someone's tree
-# must not break this build.
-get_target_property(_solver_sources ssfsrvm_solver SOURCES)
-set(_ship_case_ready OFF)
-if(_solver_sources MATCHES "ship_case\\.cpp")
-  set(_ship_case_ready ON)
-  find_package(Git QUIET)
-  if(GIT_FOUND AND EXISTS "${CMAKE_SOURCE_DIR}/.git")
-    execute_process(COMMAND "${GIT_EXECUTABLE}" log -1 --format=%h -- solver/cases/ship_case.cpp
-      WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}" OUTPUT_VARIABLE _ship_commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-    if(_ship_commit STREQUAL "")
-      set(_ship_case_ready OFF)
-    endif()
-  endif()
-endif()
-if(_ship_case_ready)
-  target_compile_definitions(ssfsrvm_workbench_ui PUBLIC SSFSRVM_HAVE_SHIP_CASE=1)
-  message(STATUS "ssfsrvm-workbench: with the ship run")
-endif()
-
 add_library(ssfsrvm_workbench STATIC workbench.cpp run_workbench.cpp)
 # The header is included as "app/workbench/workbench.hpp".
 target_include_directories(ssfsrvm_workbench PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/../..")

@@ -72,9 +72,8 @@ int main(int argc, char** argv) {
       hullOnly.vsync = !noVsync;
       if (demo) return workbench::runWorkbench(render::makeDemoHullFigure(2), hullOnly);
     }
-    std::unique_ptr<workbench::RunCase> runCase = synthetic ? nullptr : workbench::makeShipCase();
-    const bool shipRun = runCase != nullptr;
-    if (!runCase) runCase = workbench::makeSyntheticCase();
+    const bool shipRun = !synthetic;
+    std::unique_ptr<workbench::RunCase> runCase = shipRun ? workbench::makeShipCase() : workbench::makeSyntheticCase();
     if (!casePath.empty()) runCase->table().loadFile(casePath);
     for (const std::string& a : caseSets) runCase->table().assign(a, "--case-set");
     // A run case file names its own hull: the 3-D view shows that one.

@@ -2,9 +2,7 @@
 
 #include "app/workbench/synthetic_run.hpp"
 
-#if SSFSRVM_HAVE_SHIP_CASE
 #include "solver/cases/ship_case.hpp"
-#endif
 
 namespace ssfsrvm::workbench {
 
@@ -25,7 +23,6 @@ class SyntheticRunCase final : public RunCase {
   cases::ParamTable table_;
 };
 
-#if SSFSRVM_HAVE_SHIP_CASE
 class ShipRunCase final : public RunCase {
  public:
   ShipRunCase() { cases::declareShipCase(table_, case_); }
@@ -45,18 +42,11 @@ class ShipRunCase final : public RunCase {
   cases::ShipCase case_;
   cases::ParamTable table_;
 };
-#endif
 
 }  // namespace
 
 std::unique_ptr<RunCase> makeSyntheticCase() { return std::make_unique<SyntheticRunCase>(); }
 
-std::unique_ptr<RunCase> makeShipCase() {
-#if SSFSRVM_HAVE_SHIP_CASE
-  return std::make_unique<ShipRunCase>();
-#else
-  return nullptr;
-#endif
-}
+std::unique_ptr<RunCase> makeShipCase() { return std::make_unique<ShipRunCase>(); }
 
 }  // namespace ssfsrvm::workbench

@@ -27,7 +27,7 @@ class RunCase {
 
 /// The synthetic roll decay (synthetic_run.hpp).
 std::unique_ptr<RunCase> makeSyntheticCase();
-/// The ship run (solver/cases/ship_case.hpp) when it is built in, else null.
+/// The ship run (solver/cases/ship_case.hpp).
 std::unique_ptr<RunCase> makeShipCase();
 
 }  // namespace ssfsrvm::workbench

@@ -245,11 +245,11 @@ int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindo
         shotTaken = true;
       }
       glfwSwapBuffers(glfw.window);
-      // Commands go to the worker between its steps; stop joins after the step under way.
+      // Commands go to the worker between its steps; stop does not wait for the step under way.
       if (req.start) startRun();
       if (req.pause) runner.pause();
       if (req.resume) runner.resume();
-      if (req.stop) runner.stop();
+      if (req.stop) runner.requestStop();
       if (o.bench_frames > 0) {
         frameMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
         if (frameMs.size() == 10) cpuAtStart = cpuSeconds(), guiAtStart = guiThreadSeconds();

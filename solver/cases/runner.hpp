@@ -48,13 +48,18 @@ public:
   void resume() {
     post([this](Simulation<Snapshot>&) { paused_ = false; });
   }
-  // Stops after the step under way and joins the worker.
-  void stop() {
+  // Asks the worker to stop after the step under way and returns at once (a GUI must not wait for
+  // a step); state() becomes Stopped when it has.
+  void requestStop() {
     {
       std::lock_guard<std::mutex> lock(queue_mutex_);
       stop_requested_ = true;
     }
     wake_.notify_all();
+  }
+  // Stops after the step under way and joins the worker.
+  void stop() {
+    requestStop();
     if (worker_.joinable()) worker_.join();
   }
   // An edit applied between steps, on the worker thread.

@@ -171,7 +171,6 @@ TEST(WorkbenchRun, Percentiles) {
   EXPECT_DOUBLE_EQ(wb::percentile({0, 10}, 95), 9.5);
 }
 
-#if SSFSRVM_HAVE_SHIP_CASE
 // The real ship run behind the workbench's case panel: its table drives it, the runner steps it,
 // and pause answers within one step.
 TEST(WorkbenchRun, ShipCaseRunsThroughTheRunner) {
@@ -195,7 +194,6 @@ TEST(WorkbenchRun, ShipCaseRunsThroughTheRunner) {
   ASSERT_TRUE(waitFor([&] { return runner.state() == cs::RunState::Finished; }, 60000ms));
   EXPECT_NEAR(runner.latest()->t, 0.2, 1e-9);
 }
-#endif
 
 // Export helpers behind the PNG and CSV buttons.
 TEST(WorkbenchRun, CropAndTracesCsv) {

@@ -107,3 +107,18 @@ TEST(Runner, AFailingStepStopsTheRunAndKeepsItsMessage) {
   EXPECT_EQ(r.error(), "blow-up at step 50");
   EXPECT_EQ(r.latest()->step, 49);  // the last good step stays readable
 }
+
+TEST(Runner, RequestStopReturnsBeforeTheStepUnderWayEnds) {
+  // Steps of 300 ms: a GUI asking to stop must not wait for one to finish.
+  Runner<Snap> r;
+  r.start(std::make_unique<Oscillator>(1000, 300ms));
+  ASSERT_TRUE(waitFor([&] { return r.steps() >= 1; }));
+  const auto asked = std::chrono::steady_clock::now();
+  r.requestStop();
+  EXPECT_LT(std::chrono::steady_clock::now() - asked, 100ms);
+  ASSERT_TRUE(waitFor([&] { return r.state() == RunState::Stopped; }, 2000ms));
+  const long at_stop = r.steps();
+  std::this_thread::sleep_for(400ms);
+  EXPECT_EQ(r.steps(), at_stop);
+  r.stop();  // joins; a second stop is harmless
+}
