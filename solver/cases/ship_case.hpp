@@ -47,7 +47,7 @@ struct ShipCase {
   double dt = 0.005, t_end = 10.0;  // s
   double core = 0;                  // m, blob core radius (0: the station's default)
   int seed = 1;
-  bool viscous = false;    // flow stations: random vortex method (needs the vortex station)
+  bool viscous = false;    // flow stations: random vortex method
   bool added_mass = true;  // quasi-static stations: infinite-frequency added mass of the calm section
   int body_panels = 120;
   int threads = 0;         // 0: OpenMP's default
