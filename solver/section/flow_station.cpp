@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "solver/common/error.hpp"
+#include "solver/section/vortex/station_vortices.hpp"
 
 namespace ssfsrvm::section {
 
@@ -47,8 +48,11 @@ class FlowStation final : public StationModel {
 public:
   explicit FlowStation(const StationSpec& spec) : spec_(spec) {
     if (spec.viscous)
-      throw InputError("station viscous", "the random vortex method is not coupled to the free-surface station yet "
-                                          "(solver/section/README.md, issue 4); use viscous = false");
+      throw InputError("station viscous",
+                       "the random vortex method is not coupled to the free-surface station yet: its loads are wrong "
+                       "(solver/section/README.md, issue 4); use viscous = false");
+    if (spec.viscous && !(spec.nu > 0)) throw InputError("station nu", fmt::format("must be positive ({})", spec.nu));
+    if (spec.viscous && spec.core < 0) throw InputError("station core", fmt::format("must be >= 0 ({})", spec.core));
     rebuild(nullptr);
     eta_ = VectorXd::Zero(static_cast<Eigen::Index>(flow_->surfaceSize()));
     phi_ = eta_;
@@ -96,6 +100,25 @@ public:
     loops_ = loops;
     spec_.flow.ref = ref;
     body_ = body >= 0 ? std::optional<Contour>(loops[static_cast<std::size_t>(body)]) : std::nullopt;
+    if (spec_.viscous && body_ && !vortices_) {
+      // Core: the given one, else the larger of the mean wetted panel length and sqrt(2 nu dt).
+      double core = spec_.core;
+      if (!(core > 0)) {
+        const SectionFlow probe(&*body_, spec_.flow);
+        const Domain& d = probe.domain();
+        double len = 0;
+        for (std::size_t k = 0; k + 1 < d.body.size(); ++k) len += std::abs(d.z[d.body[k + 1]] - d.z[d.body[k]]);
+        core = std::max(len / static_cast<double>(d.body.size() - 1), std::sqrt(2 * spec_.nu * spec_.dt));
+      }
+      vortices_ = std::make_shared<vortex::StationVortices>(spec_.nu, core, spec_.flow.rho, spec_.seed);
+      // Counter-vortex point: the mean of the wetted contour's points below z = 0 (kept for the run:
+      // moving it would move the field's branch cuts under the surface state).
+      cplx c = 0;
+      int cnt = 0;
+      for (const auto& p : body_->points)
+        if (p.y() < 0) c += cplx(p.x(), p.y()), ++cnt;
+      vortices_->setCentre(c / static_cast<double>(std::max(cnt, 1)));
+    }
     rebuild(body_ ? &*body_ : nullptr);
     const std::size_t m = flow_->surfaceSize();
     eta_.resize(static_cast<Eigen::Index>(m));
@@ -142,6 +165,10 @@ public:
     const auto ev = flow_->evaluate(t, eta_, phi_, k.v);
     l.added_mass = flow_->addedMass();
     l.rest = ev.rest + flow_->hydrostatic(k.x);
+    if (vortices_) {
+      l.viscous = vortices_->loads(*flow_, phi_, k.v);
+      l.rest += l.viscous;
+    }
     return l;
   }
 
@@ -161,6 +188,7 @@ public:
     eta_ += dt / 6 * (e1 + 2 * e2 + 2 * e3 + e4);
     phi_ += dt / 6 * (p1 + 2 * p2 + 2 * p3 + p4);
     (void)n;
+    if (vortices_) vortices_->step(*flow_, phi_, m.end.v, body_ ? &*body_ : nullptr, dt);
     ++steps_;
     if (spec_.flow.smooth_every > 0 && steps_ % spec_.flow.smooth_every == 0) flow_->smooth(eta_, phi_);
     time_ = t + dt;
@@ -180,13 +208,23 @@ public:
     for (std::size_t i = 0; i < flow_->surfaceSize(); ++i)
       v.surface.push_back({flow_->surfaceY(i), eta_(static_cast<Eigen::Index>(i))});
     std::sort(v.surface.begin(), v.surface.end());
+    if (vortices_) {
+      v.core = vortices_->core();
+      v.kernel = BlobKernel::Gaussian;
+      for (std::size_t j = 0; j < vortices_->positions().size(); ++j) {
+        const auto p = vortices_->positions()[j];
+        v.blobs.push_back({p.real(), p.imag(), vortices_->circulations()[j]});
+        v.circulation_total += vortices_->circulations()[j];
+      }
+    }
     return v;
   }
 
 private:
-  void rebuild(const Contour* body) { flow_ = std::make_unique<SectionFlow>(body, spec_.flow); }
+  void rebuild(const Contour* body) { flow_ = std::make_unique<SectionFlow>(body, spec_.flow, vortices_); }
 
   StationSpec spec_;
+  std::shared_ptr<vortex::StationVortices> vortices_;  // viscous mode, from the first section with a body
   std::unique_ptr<SectionFlow> flow_;
   std::vector<Contour> loops_;
   std::optional<Contour> body_, rate_from_;

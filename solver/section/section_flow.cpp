@@ -55,6 +55,25 @@ void derivative(const std::vector<double>& y, const std::vector<double>& v, std:
 
 }  // namespace
 
+std::vector<cplx> SectionFlow::solveBoundary(const Eigen::VectorXd& phi, const Vec3d& vel) const {
+  const Domain& d = domain();
+  const std::size_t n = d.size(), m = surf_.size();
+  std::vector<double> pk(n, 0.0), sk(n, 0.0);
+  for (std::size_t i = 0; i < m; ++i) pk[surf_[i]] = phi(static_cast<Eigen::Index>(i));
+  for (int b : d.body) sk[b] = rigidStreamFunction(d.z[b], spec_.ref, vel);
+  if (body_psi_.size() == n)
+    for (int b : d.body) sk[b] += body_psi_[b];
+  if (field_ && field_->active()) {
+    std::vector<cplx> f;
+    field_->potential(d.z, f);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (slot_[i] >= 0) pk[i] -= f[i].real();
+      sk[i] -= f[i].imag();
+    }
+  }
+  return solver_->solve(pk, sk);
+}
+
 SectionFlow::Evaluation SectionFlow::evaluate(double t, const Eigen::VectorXd& eta, const Eigen::VectorXd& phi,
                                               const Vec3d& vel) const {
   const Domain& d = domain();

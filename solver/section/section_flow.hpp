@@ -55,6 +55,10 @@ public:
   // body velocity (of ref: sway, heave, roll rate).
   Evaluation evaluate(double t, const Eigen::VectorXd& eta, const Eigen::VectorXd& phi, const Vec3d& body_velocity) const;
 
+  // The complex potential f_p = phi_p + i psi_p at every domain node for the surface state and the
+  // body velocity (the external field subtracted from the boundary data as in evaluate()).
+  std::vector<cplx> solveBoundary(const Eigen::VectorXd& phi, const Vec3d& body_velocity) const;
+
   // Hydrostatic loads about the displaced reference point, the body displaced by x.
   Vec3d hydrostatic(const Eigen::Vector3d& x) const;
 

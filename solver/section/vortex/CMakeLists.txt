@@ -4,4 +4,5 @@ target_sources(ssfsrvm_solver PRIVATE
   mapped_rvm.cpp
   cylinder.cpp
   oscillating_plate.cpp
+  station_vortices.cpp
 )

@@ -210,4 +210,7 @@ TEST(FlowStation, UnsupportedLoopsAreInputErrors) {
   EXPECT_THROW(st->setSection({hull, hull}, 0), ssfsrvm::InputError);
   EXPECT_NO_THROW(st->setSection({hull, dry}, 0));
   EXPECT_EQ(st->view().body.size(), 2u);
+  // The viscous mode is refused until its loads are right (solver/section/README.md).
+  s.viscous = true;
+  EXPECT_THROW(makeFlowStation(s), ssfsrvm::InputError);
 }

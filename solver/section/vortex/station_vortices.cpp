@@ -1,0 +1,243 @@
+#include "solver/section/vortex/station_vortices.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "solver/fast/velocity.hpp"
+
+namespace ssfsrvm::section::vortex {
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+constexpr double kSurfaceBand = 3.0;  // cores below the mean surface: no creation above, removal
+const std::complex<double> I(0, 1);
+
+// Mirror of p about the line through a, b.
+std::complex<double> mirror(std::complex<double> p, std::complex<double> a, std::complex<double> b) {
+  const std::complex<double> t = (b - a) / std::abs(b - a);
+  return a + t * t * std::conj(p - a);
+}
+
+// Whether segments p0-p1 and a-b cross.
+bool crosses(std::complex<double> p0, std::complex<double> p1, std::complex<double> a, std::complex<double> b) {
+  auto cross = [](std::complex<double> u, std::complex<double> v) { return u.real() * v.imag() - u.imag() * v.real(); };
+  const double d1 = cross(b - a, p0 - a), d2 = cross(b - a, p1 - a);
+  const double d3 = cross(p1 - p0, a - p0), d4 = cross(p1 - p0, b - p0);
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
+}
+
+bool inside(const Contour& loop, std::complex<double> p) {
+  bool in = false;
+  const auto& q = loop.points;
+  for (std::size_t i = 0, j = q.size() - 1; i < q.size(); j = i++) {
+    if ((q[i].y() > p.imag()) != (q[j].y() > p.imag())) {
+      const double x = q[j].x() + (p.imag() - q[j].y()) / (q[i].y() - q[j].y()) * (q[i].x() - q[j].x());
+      if (p.real() < x) in = !in;
+    }
+  }
+  return in;
+}
+}  // namespace
+
+void StationVortices::velocity(const std::vector<cplx>& z, std::vector<cplx>& w) const {
+  w.assign(z.size(), cplx(0));
+  if (z_.empty()) return;
+  fast::BlobSet src;
+  src.reserve(z_.size());
+  for (std::size_t j = 0; j < z_.size(); ++j) src.push_back(z_[j].real(), z_[j].imag(), g_[j], core_);
+  fast::PointSet tg;
+  for (cplx c : z) tg.push_back(c.real(), c.imag());
+  fast::VelocityOptions o;
+  o.threads = 1;
+  const fast::Velocity v = fast::induceVelocity(src, fast::points(tg), o);
+  double total = 0;
+  for (double g : g_) total += g;
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    w[i] = {v.u[i], -v.v[i]};
+    if (has_centre_ && std::norm(z[i] - c_) > 0) w[i] += -total / (2 * kPi * I * (z[i] - c_));  // the counter-vortex
+  }
+}
+
+void StationVortices::potential(const std::vector<cplx>& z, std::vector<cplx>& f) const {
+  f.assign(z.size(), cplx(0));
+  const double d2 = core_ * core_;
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    double phi = 0, psi = 0;
+    for (std::size_t j = 0; j < z_.size(); ++j) {
+      const cplx d = z[i] - z_[j];
+      double a;
+      if (has_centre_) {
+        a = std::arg(d / (z[i] - c_));  // cut: the segment from the blob to the counter-vortex
+      } else {
+        a = std::atan2(d.imag(), d.real());
+        if (a <= -0.5 * kPi) a += 2 * kPi;  // the cut straight down
+      }
+      const double r2 = std::norm(d), x = r2 / d2;
+      // ln r + E1(x) / 2; E1(x) = -Ei(-x); for x -> 0: ln delta - gamma_Euler / 2 + O(x).
+      double lr;
+      if (x < 1e-12) lr = 0.5 * std::log(d2) - 0.5 * std::numbers::egamma;
+      else lr = 0.5 * std::log(r2) + (x < 40 ? -0.5 * std::expint(-x) : 0.0);
+      phi += g_[j] * a / (2 * kPi);
+      psi -= g_[j] * (lr - (has_centre_ ? std::log(std::abs(z[i] - c_)) : 0.0)) / (2 * kPi);
+    }
+    f[i] = {phi, psi};
+  }
+}
+
+void StationVortices::potentialRate(const std::vector<cplx>& z, std::vector<cplx>& ft) const {
+  ft.assign(z.size(), cplx(0));
+  if (u_.size() != z_.size()) return;
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    cplx s = 0;
+    for (std::size_t j = 0; j < z_.size(); ++j) {
+      const cplx d = z[i] - z_[j];
+      if (std::norm(d) < 1e-24) continue;
+      s -= g_[j] * u_[j] / d;
+    }
+    ft[i] = s / (2 * kPi * I);
+  }
+}
+
+std::vector<double> StationVortices::slip(const SectionFlow& flow, const std::vector<cplx>& f, const Vec3d& vel) const {
+  const Domain& d = flow.domain();
+  const cplx ref = flow.spec().ref;
+  std::vector<cplx> mids;
+  for (std::size_t k = 0; k + 1 < d.body.size(); ++k) mids.push_back(0.5 * (d.z[d.body[k]] + d.z[d.body[k + 1]]));
+  std::vector<cplx> w;
+  velocity(mids, w);
+  std::vector<double> s(mids.size());
+  for (std::size_t k = 0; k < mids.size(); ++k) {
+    const cplx dz = d.z[d.body[k + 1]] - d.z[d.body[k]];
+    const double ds = std::abs(dz);
+    const cplx t = dz / ds;
+    const double up = (f[d.body[k + 1]].real() - f[d.body[k]].real()) / ds;  // d phi_p / ds
+    const double ue = (w[k] * t).real();
+    const cplx vb = cplx(vel(0), vel(1)) + I * vel(2) * (mids[k] - ref);  // rigid velocity, u + i v
+    s[k] = up + ue - (vb * std::conj(t)).real();
+  }
+  return s;
+}
+
+std::vector<std::complex<double>> StationVortices::blobVelocity(const SectionFlow& flow, const std::vector<cplx>& f) const {
+  std::vector<cplx> w;
+  velocity(z_, w);
+  for (std::size_t j = 0; j < z_.size(); ++j) w[j] += flow.solver().velocityAt(f, z_[j]);
+  return w;
+}
+
+void StationVortices::reflect(const SectionFlow& flow, const Contour* body, cplx from, cplx& to) const {
+  const Domain& d = flow.domain();
+  if (body) {
+    const auto& q = body->points;
+    for (int pass = 0; pass < 2; ++pass) {  // twice: a mirror can land across another segment
+      for (std::size_t i = 0, j = q.size() - 1; i < q.size(); j = i++) {
+        const cplx a(q[j].x(), q[j].y()), b(q[i].x(), q[i].y());
+        if (crosses(from, to, a, b)) {
+          to = mirror(to, a, b);
+          break;
+        }
+      }
+    }
+    if (inside(*body, to)) {
+      // The nearest segment's mirror.
+      double best = 1e300;
+      cplx m = to;
+      for (std::size_t i = 0, j = q.size() - 1; i < q.size(); j = i++) {
+        const cplx a(q[j].x(), q[j].y()), b(q[i].x(), q[i].y()), ab = b - a;
+        const double s = std::clamp(((to - a) * std::conj(ab)).real() / std::norm(ab), 0.0, 1.0);
+        const double e = std::abs(to - (a + s * ab));
+        if (e < best) best = e, m = mirror(to, a, b);
+      }
+      to = m;
+    }
+  }
+  // Shear-free surface: stay a core below z = 0. Walls and bottom: mirror.
+  if (to.imag() > -core_) to = {to.real(), -2 * core_ - to.imag()};
+  if (to.real() > d.half_length) to = {2 * d.half_length - to.real(), to.imag()};
+  if (to.real() < -d.half_length) to = {-2 * d.half_length - to.real(), to.imag()};
+  if (to.imag() < -d.depth) to = {to.real(), -2 * d.depth - to.imag()};
+}
+
+void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, const Vec3d& vel, const Contour* body,
+                           double dt) {
+  const Domain& d = flow.domain();
+  // 1. Creation.
+  if (flow.hasBody()) {
+    const auto f = flow.solveBoundary(phi, vel);
+    const auto s = slip(flow, f, vel);
+    for (std::size_t k = 0; k + 1 < d.body.size(); ++k) {
+      const cplx dz = d.z[d.body[k + 1]] - d.z[d.body[k]];
+      const double ds = std::abs(dz);
+      const cplx N = -I * dz / ds;
+      cplx p = 0.5 * (d.z[d.body[k]] + d.z[d.body[k + 1]]) + core_ * N;
+      if (p.imag() > -kSurfaceBand * core_) continue;  // next to the waterline: not created (see the header)
+      reflect(flow, body, p, p);
+      const double g = s[k] * ds / std::erf(1.0);
+      z_.push_back(p);
+      g_.push_back(g);
+      u_.push_back(0);
+      budget_.created += g;
+      budget_.created_abs += std::abs(g);
+    }
+  }
+  if (z_.empty()) return;
+  // 2. Convection (Heun).
+  const std::vector<cplx> z0 = z_;
+  const auto w1 = blobVelocity(flow, flow.solveBoundary(phi, vel));
+  for (std::size_t j = 0; j < z_.size(); ++j) {
+    cplx p = z0[j] + dt * std::conj(w1[j]);
+    reflect(flow, body, z0[j], p);
+    z_[j] = p;
+  }
+  const auto w2 = blobVelocity(flow, flow.solveBoundary(phi, vel));
+  // 3-4. Convection's corrector, random walk, reflection.
+  const double sig = std::sqrt(2 * nu_ * dt);
+  for (std::size_t j = 0; j < z_.size(); ++j) {
+    u_[j] = 0.5 * std::conj(w1[j] + w2[j]);
+    cplx p = z0[j] + dt * u_[j];
+    reflect(flow, body, z0[j], p);
+    double a, b;
+    walk_.normal2(a, b);
+    cplx q = p + sig * cplx(a, b);
+    reflect(flow, body, p, q);
+    z_[j] = q;
+  }
+  // 5. Removal in the beaches.
+  const double keep = d.half_length - flow.spec().beach.length;
+  std::size_t n = 0;
+  for (std::size_t j = 0; j < z_.size(); ++j) {
+    if (std::abs(z_[j].real()) > keep || z_[j].imag() > -kSurfaceBand * core_) {
+      budget_.removed += g_[j];
+      continue;
+    }
+    z_[n] = z_[j], g_[n] = g_[j], u_[n] = u_[j], ++n;
+  }
+  z_.resize(n), g_.resize(n), u_.resize(n);
+  budget_.total = 0;
+  for (double g : g_) budget_.total += g;
+}
+
+Vec3d StationVortices::loads(const SectionFlow& flow, const Eigen::VectorXd& phi, const Vec3d& vel) const {
+  if (!flow.hasBody()) return Vec3d::Zero();
+  const Domain& d = flow.domain();
+  const cplx ref = flow.spec().ref;
+  const auto s = slip(flow, flow.solveBoundary(phi, vel), vel);
+  const double mu = rho_ * nu_, d2 = core_ * core_;
+  Vec3d F = Vec3d::Zero();
+  for (std::size_t k = 0; k + 1 < d.body.size(); ++k) {
+    const cplx a = d.z[d.body[k]], b = d.z[d.body[k + 1]], m = 0.5 * (a + b);
+    const double ds = std::abs(b - a);
+    const cplx t = (b - a) / ds, N = -I * t;
+    double omega = 0;
+    for (std::size_t j = 0; j < z_.size(); ++j) omega += g_[j] * std::exp(-std::norm(m - z_[j]) / d2) / (kPi * d2);
+    // Force on the body: -p N ds with p = -rho u_s^2 / 2, plus the friction mu omega t ds.
+    const cplx dF = (0.5 * rho_ * s[k] * s[k] * N + mu * omega * t) * ds;
+    const cplx r = m - ref;
+    F(0) += dF.real();
+    F(1) += dF.imag();
+    F(2) += r.real() * dF.imag() - r.imag() * dF.real();
+  }
+  return F;
+}
+
+}  // namespace ssfsrvm::section::vortex

@@ -1,0 +1,97 @@
+#pragma once
+// PROTOTYPE: this is not used yet (flow_station refuses viscous = true). What works (test_station_vortices):
+// the field in the section flow's boundary data, and creation that takes the rms slip of a rolling
+// circle from 0.14 to 0.047 m/s with a bounded circulation afterwards. What is wrong: the loads.
+// phi_t misses the jump of phi at creation (the creation rate of the blobs' potential and of phi_p),
+// so -rho phi_t on the body is not the vortical pressure. The wall-pressure integral of the creation
+// flux, or a finite difference of the total potential on the body over the step, would replace it.
+//
+// The vortex blobs of one station plane with a free surface (the viscous mode of flow_station):
+// an ExternalField for the section flow (external_field.hpp) plus the random-vortex step.
+//
+// Field of Gaussian blobs (core delta, vorticity Gamma exp(-r^2/delta^2) / (pi delta^2)):
+//   velocity  the regularised Biot-Savart sum (solver/fast);
+//   psi       -Gamma (ln r + E1(r^2 / delta^2) / 2) / (2 pi), the stream function of that velocity, so
+//             that the body's and walls' no-flux data match the velocity the blobs really induce;
+//   phi       Gamma arg((z - z_j) / (z - c)) / (2 pi): each blob is paired with a counter-vortex at
+//             c inside the body (setCentre), and the cut is the segment between them (a point-vortex
+//             form: the blobs are kept 3 cores below the surface);
+//   phi_t     -sum Gamma u_j / (2 pi i (z - z_j)) with the blobs' last convection velocity u_j.
+// Step (after the surface step, on the flow at t + dt; the blob/surface splitting is first order):
+//   1. creation on every body panel: slip u_s = d phi_p / ds + w_ext . t - V_body . t at the midpoint
+//      (t from the starboard waterline toward port, the fluid on its right); one blob per panel at
+//      one core off the wall along the normal into the fluid, Gamma = u_s ds / erf(1) (the smeared
+//      row with its wall response, as in mapped_rvm.hpp);
+//   2. convection, Heun, with w_p (the Cauchy integral inside, re-solved at the predicted positions)
+//      + w_ext;
+//   3. random walk N(0, 2 nu dt) per coordinate, the station's own generator;
+//   4. reflection: a move that crosses a body segment (thin bilge keels included) or ends inside the
+//      body is mirrored about that segment; walls and bottom mirror; the free surface is shear-free:
+//      no vorticity is created within 3 cores of z = 0, and blobs that come closer than that are
+//      removed, their circulation recorded (the linear surface cannot resolve a vortex at a core's
+//      distance); a blob above -core is first mirrored about z = -core;
+//   5. population: blobs that enter a beach are removed (budget). No merging yet.
+// Loads (the viscous remainder of A_4j; A_jk is the potential one): the outer-flow pressure on the
+// wall from Bernoulli with the slip before creation, -rho u_s^2 / 2 (the boundary-layer
+// approximation dp/dn = 0; -rho phi_t with the field's rate is already in the flow's rest), plus the
+// skin friction mu omega_wall along t, omega_wall from the blobs' kernels at the panel midpoints.
+#include <Eigen/Dense>
+#include <complex>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "solver/section/external_field.hpp"
+#include "solver/section/section_flow.hpp"
+#include "solver/section/vortex/random_walk.hpp"
+
+namespace ssfsrvm::section::vortex {
+
+struct StationVortexBudget {
+  double created = 0, removed = 0, total = 0, created_abs = 0;
+  double residual() const { return total - (created - removed); }
+};
+
+class StationVortices final : public ExternalField {
+public:
+  StationVortices(double nu, double core, double rho, std::uint64_t seed) : nu_(nu), core_(core), rho_(rho), walk_(seed) {}
+
+  bool active() const override { return !z_.empty(); }
+  // A point inside the wetted body: each blob is paired with a counter-vortex there (the field has
+  // no net circulation) and phi's cut is the segment between them, not a line to the bottom. With a
+  // cut down to the bottom the free-surface data would force the irrotational part to cancel the
+  // circulation of every new blob row (measured: creation left the slip unchanged).
+  void setCentre(cplx c) { c_ = c, has_centre_ = true; }
+  void velocity(const std::vector<cplx>& z, std::vector<cplx>& w) const override;
+  void potential(const std::vector<cplx>& z, std::vector<cplx>& f) const override;
+  void potentialRate(const std::vector<cplx>& z, std::vector<cplx>& f_t) const override;
+
+  // One step of the blobs on `flow` (built with this field) for the surface potential `phi` at the
+  // end of the step and the body velocity `vel` there; `body` is the section at rest (reflection).
+  void step(const SectionFlow& flow, const Eigen::VectorXd& phi, const Vec3d& vel, const Contour* body, double dt);
+  // Viscous loads (N/m, N m/m about the flow's ref) for the present state.
+  Vec3d loads(const SectionFlow& flow, const Eigen::VectorXd& phi, const Vec3d& vel) const;
+
+  const std::vector<cplx>& positions() const { return z_; }
+  const std::vector<double>& circulations() const { return g_; }
+  double core() const { return core_; }
+  const StationVortexBudget& budget() const { return budget_; }
+
+  // Slip (tangential velocity relative to the body) at the body panel midpoints for the boundary
+  // solution f (SectionFlow::solveBoundary).
+  std::vector<double> slip(const SectionFlow& flow, const std::vector<cplx>& f, const Vec3d& vel) const;
+
+private:
+  std::vector<cplx> blobVelocity(const SectionFlow& flow, const std::vector<cplx>& f) const;
+  void reflect(const SectionFlow& flow, const Contour* body, cplx from, cplx& to) const;
+
+  double nu_, core_, rho_;
+  RandomWalk walk_;
+  std::vector<cplx> z_, u_;  // positions, last convection velocity (u + i v)
+  std::vector<double> g_;
+  cplx c_ = 0;
+  bool has_centre_ = false;
+  StationVortexBudget budget_;
+};
+
+}  // namespace ssfsrvm::section::vortex
