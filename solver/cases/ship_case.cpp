@@ -448,7 +448,7 @@ private:
     j["stations_active"] = driver_->stations().size();
     j["vorticity_files"] = vorticity_files_;
     if (!driver_->droppedLoops().empty())
-      j["submerged_loops_dropped_in_planes"] = driver_->droppedLoops();  // their buoyancy is missing
+      j["submerged_parts_dropped_in_planes"] = driver_->droppedLoops();  // their buoyancy is missing
     json params = json::array();
     for (const auto& p : case_.parameters) params.push_back({{"key", p.key}, {"value", p.value}, {"origin", p.origin}});
     j["parameters"] = params;

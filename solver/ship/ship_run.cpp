@@ -80,6 +80,24 @@ std::vector<Contour> cut(const geometry::MeshSlicer& slicer, const ShipModel& m,
       dropped = true;
       continue;
     }
+    if (piercing_only) {
+      // Several wetted parts of one loop (a sonar dome and the forefoot near the stem): keep the
+      // largest, closed by walls and a lid above the surface; the rest is listed as dropped.
+      auto chains = geometry::wettedChains(loop, 0.0);
+      if (chains.size() > 1) {
+        dropped = true;
+        auto area = [](const Contour& c) { return std::abs(geometry::areaBelow(c, 0.0)); };
+        const Contour& big = *std::max_element(chains.begin(), chains.end(),
+                                                [&](const Contour& a, const Contour& b) { return area(a) < area(b); });
+        Contour closed;
+        closed.points = big.points;
+        const double h = std::max(zmax, 1e-3);
+        closed.points.emplace_back(big.points.back().x(), h);
+        closed.points.emplace_back(big.points.front().x(), h);
+        out.push_back(std::move(closed));
+        continue;
+      }
+    }
     out.push_back(std::move(loop));
   }
   return out;

@@ -69,8 +69,9 @@ struct DriverSpec {
   double dt = 0;        // s
   double gravity = 9.81;
   std::array<bool, 4> free{true, true, true, true};  // sway, heave, roll, pitch
-  // Drop loops that lie wholly under water (a bulb, a skeg cut off from the hull) for station models
-  // that handle one body piercing the surface; the planes where it happened are listed.
+  // For station models that handle one body piercing the surface with one wetted part: drop loops
+  // that lie wholly under water (a bulb, a skeg cut off from the hull) and keep only the largest
+  // wetted part of a loop that has several; the planes where it happened are listed.
   bool piercing_only = false;
   Eigen::Vector4d initial_position = Eigen::Vector4d::Zero();  // from the calm pose
   Eigen::Vector4d initial_velocity = Eigen::Vector4d::Zero();
@@ -103,7 +104,7 @@ public:
   const DriverSpec& spec() const { return spec_; }
   double hullLengthX() const { return hull_hi_ - hull_lo_; }
   std::vector<section::StationView> views() const;
-  // Plane ids whose wholly submerged loops were dropped (piercing_only).
+  // Plane ids where submerged loops or extra wetted parts were dropped (piercing_only).
   const std::vector<long>& droppedLoops() const { return dropped_; }
   // O^ -> G in the translating frame for the present rotation.
   Eigen::Vector3d centreToG() const;
