@@ -4,6 +4,8 @@
 
 #include "solver/cases/ship_case.hpp"
 
+#include <cstdio>
+
 namespace ssfsrvm::workbench {
 
 namespace {
@@ -35,7 +37,30 @@ class ShipRunCase final : public RunCase {
     hull = case_.hull;
     if (!hull.hull.empty()) hull.hull = cases::resolveHullPath(case_).string();
     condition = case_.condition;
+    // The [bilge_keel] table as a keel of the hull source, so the 3-D view shows it too.
+    const auto& k = case_.bilge_keel;
+    if (k.x_start && k.x_end && k.span > 0 && k.thickness > 0) {
+      char spec[160];
+      int n = std::snprintf(spec, sizeof spec, "%.9g,%.9g,%.9g,%.9g", *k.x_start, *k.x_end, k.span, k.thickness);
+      if (k.girth && n > 0) std::snprintf(spec + n, sizeof spec - static_cast<std::size_t>(n), ",%.9g", *k.girth);
+      hull.bilge_keels.push_back(spec);
+    }
     return true;
+  }
+  std::optional<ResultsCase> resultsCase() const override {
+    ResultsCase r;
+    cases::HullSource h;
+    cases::ConditionInput c;
+    ShipRunCase::hullInput(h, c);
+    h.bilge_keels = case_.hull.bilge_keels;  // the case's own keel goes in bilge_keel below, once
+    r.hull = h;
+    r.condition = c;
+    r.bilge_keel = case_.bilge_keel;
+    r.kxx = case_.kxx;
+    r.speed = case_.speed;
+    r.g = case_.g;
+    r.nu = case_.nu;
+    return r;
   }
 
  private:

@@ -1,6 +1,7 @@
 #pragma once
 // What the workbench runs: a case whose parameters live in a ParamTable (the case panel is
 // generated from it, loaded from and saved to TOML) and which makes a Simulation<RunSnapshot>.
+#include "app/workbench/results.hpp"
 #include "solver/cases/hull_input.hpp"
 #include "solver/cases/params.hpp"
 #include "solver/cases/run_snapshot.hpp"
@@ -23,6 +24,8 @@ class RunCase {
   /// The hull and condition the case runs, for the 3-D view (path resolved as the run does);
   /// false: the case has none of its own.
   virtual bool hullInput(cases::HullSource& /*hull*/, cases::ConditionInput& /*condition*/) const { return false; }
+  /// What the results panel's Ikeda estimate needs; nullopt: the case has no hull (test double).
+  [[nodiscard]] virtual std::optional<ResultsCase> resultsCase() const { return std::nullopt; }
 };
 
 /// The synthetic roll decay (synthetic_run.hpp).

@@ -80,6 +80,7 @@ const render::RectF* panelRect(const PanelRects& r, const std::string& what) {
   if (what == "traces") return &r.traces;
   if (what == "run") return &r.run;
   if (what == "case") return &r.kase;
+  if (what == "results") return &r.results;
   return nullptr;
 }
 
@@ -153,6 +154,7 @@ int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindo
     auto startRun = [&] {
       try {
         runner.start(runCase.makeRun({}));
+        ui.results().setCase(runCase.resultsCase());
         ui.setMessage("");
       } catch (const std::exception& e) {
         ui.setMessage(std::string("cannot start: ") + e.what());
@@ -305,6 +307,7 @@ int runHeadless(render::HullFigure hull, RunCase& runCase, const HeadlessOptions
   }
 
   auto sim = runCase.makeRun({});
+  ui.results().setCase(runCase.resultsCase());
   RunStatus status{cases::RunState::Running, {}};
   int written = 0;
   const auto t0 = Clock::now();
@@ -313,6 +316,9 @@ int runHeadless(render::HullFigure hull, RunCase& runCase, const HeadlessOptions
     const auto r0 = Clock::now();
     // Two frames first: ImGui's first frame differs (focus, sizes); later frames are steady.
     const auto shared = std::make_shared<const cases::RunSnapshot>(s);
+    // Off screen nobody waits for a frame: let the Ikeda estimate finish so the frames are reproducible.
+    ui.results().update(shared.get());
+    ui.results().wait();
     const render::Image img = off.render([&] { ui.draw(shared, status, o.width, o.height); }, written == 0 ? 2 : 1);
     renderMs += std::chrono::duration<double, std::milli>(Clock::now() - r0).count();
     if (!finalName.empty()) {

@@ -3,9 +3,14 @@
 #include "solver/common/error.hpp"
 #include "solver/section/station_model.hpp"
 
+#include "app/cli/hull_figure.hpp"
+#include "app/cli/hull_options.hpp"
+#include "solver/cases/hull_report.hpp"
+
 #include <imgui.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -61,6 +66,63 @@ std::vector<std::string> splitCsv(const std::string& line) {
   return out;
 }
 
+// The value widget of one parameter (the case and hull panels share it); true: changed.
+bool editParam(cases::ParamTable& table, cases::Param& p, std::string& message) {
+  ImGui::SetNextItemWidth(-1.f);
+  auto clampNum = [&p](double v) {
+    if (p.min) v = std::max(v, *p.min);
+    if (p.max) v = std::min(v, *p.max);
+    return v;
+  };
+  bool changed = false;
+  if (auto* b = std::get_if<bool*>(&p.target)) {
+    changed = ImGui::Checkbox("##v", *b);
+  } else if (auto* i = std::get_if<int*>(&p.target)) {
+    int v = **i;
+    if (ImGui::InputInt("##v", &v, 0, 0)) **i = static_cast<int>(clampNum(v)), changed = true;
+  } else if (auto* d = std::get_if<double*>(&p.target)) {
+    double v = **d;
+    if (ImGui::InputDouble("##v", &v, 0, 0, "%.6g")) **d = clampNum(v), changed = true;
+  } else if (auto* o = std::get_if<std::optional<double>*>(&p.target)) {
+    bool on = (*o)->has_value();
+    if (ImGui::Checkbox("##on", &on)) {
+      if (on) **o = clampNum(p.min.value_or(0.0));
+      else (*o)->reset();
+      changed = true;
+    }
+    if ((*o)->has_value()) {
+      ImGui::SameLine();
+      ImGui::SetNextItemWidth(-1.f);
+      double v = ***o;
+      if (ImGui::InputDouble("##v", &v, 0, 0, "%.6g")) **o = clampNum(v), changed = true;
+    }
+  } else if (auto* str = std::get_if<std::string*>(&p.target)) {
+    if (!p.choices.empty()) {
+      if (ImGui::BeginCombo("##v", (*str)->c_str())) {
+        for (const std::string& c : p.choices)
+          if (ImGui::Selectable(c.c_str(), c == **str)) **str = c, changed = true;
+        ImGui::EndCombo();
+      }
+    } else {
+      char buf[512];
+      std::snprintf(buf, sizeof buf, "%s", (*str)->c_str());
+      if (ImGui::InputText("##v", buf, sizeof buf)) **str = buf, changed = true;
+    }
+  } else {  // lists: edited as TOML text, checked by the table on Enter
+    char buf[512];
+    std::snprintf(buf, sizeof buf, "%s", p.valueText().c_str());
+    if (ImGui::InputText("##v", buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue)) {
+      try {
+        table.setFromText(p.key, buf, "gui");
+      } catch (const std::exception& e) {
+        message = e.what();
+      }
+    }
+  }
+  if (changed) p.origin = "gui";
+  return changed;
+}
+
 }  // namespace
 
 TraceOverlay loadTraceCsv(const std::string& path) {
@@ -110,16 +172,20 @@ PanelRects computeWorkbenchLayout(float W, float H, float s) {
   PanelRects r;
   const float m = std::round(8.f * s);
   const float leftW = std::round(0.40f * W);
-  const float hullH = std::round(0.40f * H);
+  const float hullH = std::round(0.36f * H);
   const float runH = std::round(std::min(200.f * s, 0.26f * H));
   r.hull = {m, m, leftW, hullH};
   r.run = {m, r.hull.y + hullH + m, leftW, runH};
   r.kase = {m, r.run.y + runH + m, leftW, std::max(40.f, H - (r.run.y + runH + m) - m)};
   const float rx = leftW + 2.f * m;
   const float rw = W - rx - m;
-  const float secH = std::round(0.50f * H);
+  const float secH = std::round(0.46f * H);
   r.section = {rx, m, rw, secH};
-  r.traces = {rx, m + secH + m, rw, std::max(40.f, H - (secH + 3.f * m))};
+  // Traces and results share the bottom right: the traces need the width, the table less.
+  const float trW = std::round(0.57f * (rw - m));
+  const float bottomH = std::max(40.f, H - (secH + 3.f * m));
+  r.traces = {rx, m + secH + m, trW, bottomH};
+  r.results = {rx + trW + m, m + secH + m, rw - trW - m, bottomH};
   return r;
 }
 
@@ -187,6 +253,19 @@ render::SectionFlowFigure sectionFigure(const section::StationView& v, double be
   return f;
 }
 
+render::HullFigure previewHullFigure(const cases::HullSource& hull, const cases::ConditionInput& condition, int stations,
+                                     const std::string& spacing) {
+  cases::ConditionInput c = condition;
+  c.heel_deg = 0;  // the run starts upright
+  const app::ResolvedHull r = app::resolveHull(hull, c);
+  cases::HullReportOptions opt;
+  opt.condition = r.condition;
+  opt.stations = stations;
+  opt.spacing = spacing == "cosine" ? geometry::Spacing::Cosine : geometry::Spacing::Uniform;
+  const cases::HullReport rep = cases::makeHullReport(r.loaded.mesh, r.loaded.report, r.keels, opt);
+  return app::hullFigure(r.loaded.mesh, rep);
+}
+
 WorkbenchUi::WorkbenchUi(const render::GlApi& gl, render::UiFonts fonts, render::HullFigure hull, RunCase* runCase,
                          int msaaSamples)
     : fonts_(fonts), figureRenderer_(gl, fonts, msaaSamples), baseHull_(std::move(hull)), hull_(baseHull_), case_(runCase) {
@@ -222,6 +301,7 @@ void WorkbenchUi::updateActiveStations(const cases::RunSnapshot* snap) {
     if (n <= 8 || picked || i == 0 || i + 1 == n) p.label = "St " + std::to_string(snap->stations[i].id);
     hull_.stations.push_back(p);
   }
+  if (n == 0) hull_.stations = baseHull_.stations;  // before a run: the case's strips (station count preview)
   ++hull_.revision;
 }
 
@@ -249,12 +329,15 @@ UiRequests WorkbenchUi::draw(const std::shared_ptr<const cases::RunSnapshot>& sh
     const int n = static_cast<int>(snap->stations.size());
     station_ = station_ < 0 ? n / 2 : std::clamp(station_, 0, n - 1);  // first look: the middle plane
   }
+  pollHullPreview();
   figureRenderer_.drawBackdrop(fbWidth, fbHeight, false);  // the panels cover the frame
   drawHullPanel(snap, fbWidth, fbHeight);
   drawRunPanel(snap, status, req);
   drawCasePanel(status);
   drawSectionPanel(snap);
+  results_.update(snap);  // cheap per frame: re-analyses by cycles, polls the Ikeda job
   drawTracesPanel(snap);
+  drawResultsPanel();
   return req;
 }
 
@@ -318,7 +401,7 @@ void WorkbenchUi::drawRunPanel(const cases::RunSnapshot* snap, const RunStatus& 
     if (!status.error.empty()) ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1.f), "error: %s", status.error.c_str());
     ImGui::Separator();
     ImGui::TextUnformatted("PNG:");
-    for (const char* what : {"window", "hull", "section", "traces"}) {
+    for (const char* what : {"window", "hull", "section", "traces", "results"}) {
       ImGui::SameLine();
       if (ImGui::SmallButton(what)) req.export_png = what;
     }
@@ -341,6 +424,18 @@ void WorkbenchUi::drawCasePanel(const RunStatus& status) {
     }
     cases::ParamTable& table = case_->table();
     const bool locked = status.state == cases::RunState::Running || status.state == cases::RunState::Paused;
+    // Two views of the one table: every key (Case) and the hull's keys with a file browser (Hull).
+    bool hullTab = false;
+    if (ImGui::BeginTabBar("casetabs")) {
+      if (ImGui::BeginTabItem("Case")) ImGui::EndTabItem();
+      if (ImGui::BeginTabItem("Hull")) hullTab = true, ImGui::EndTabItem();
+      ImGui::EndTabBar();
+    }
+    if (hullTab) {
+      drawHullEditor(table, locked);
+      ImGui::End();
+      return;
+    }
     ImGui::Text("%s case%s", case_->kind().c_str(), case_->kind() == "synthetic" ? " (test double)" : "");
     char path[512];
     std::snprintf(path, sizeof path, "%s", case_path.c_str());
@@ -375,58 +470,7 @@ void WorkbenchUi::drawCasePanel(const RunStatus& status) {
         if (ImGui::IsItemHovered() && !p.help.empty()) ImGui::SetTooltip("%s", p.help.c_str());
         ImGui::TableSetColumnIndex(1);
         ImGui::PushID(p.key.c_str());
-        ImGui::SetNextItemWidth(-1.f);
-        auto clampNum = [&p](double v) {
-          if (p.min) v = std::max(v, *p.min);
-          if (p.max) v = std::min(v, *p.max);
-          return v;
-        };
-        bool changed = false;
-        if (auto* b = std::get_if<bool*>(&p.target)) {
-          changed = ImGui::Checkbox("##v", *b);
-        } else if (auto* i = std::get_if<int*>(&p.target)) {
-          int v = **i;
-          if (ImGui::InputInt("##v", &v, 0, 0)) **i = static_cast<int>(clampNum(v)), changed = true;
-        } else if (auto* d = std::get_if<double*>(&p.target)) {
-          double v = **d;
-          if (ImGui::InputDouble("##v", &v, 0, 0, "%.6g")) **d = clampNum(v), changed = true;
-        } else if (auto* o = std::get_if<std::optional<double>*>(&p.target)) {
-          bool on = (*o)->has_value();
-          if (ImGui::Checkbox("##on", &on)) {
-            if (on) **o = clampNum(p.min.value_or(0.0));
-            else (*o)->reset();
-            changed = true;
-          }
-          if ((*o)->has_value()) {
-            ImGui::SameLine();
-            ImGui::SetNextItemWidth(-1.f);
-            double v = ***o;
-            if (ImGui::InputDouble("##v", &v, 0, 0, "%.6g")) **o = clampNum(v), changed = true;
-          }
-        } else if (auto* str = std::get_if<std::string*>(&p.target)) {
-          if (!p.choices.empty()) {
-            if (ImGui::BeginCombo("##v", (*str)->c_str())) {
-              for (const std::string& c : p.choices)
-                if (ImGui::Selectable(c.c_str(), c == **str)) **str = c, changed = true;
-              ImGui::EndCombo();
-            }
-          } else {
-            char buf[512];
-            std::snprintf(buf, sizeof buf, "%s", (*str)->c_str());
-            if (ImGui::InputText("##v", buf, sizeof buf)) **str = buf, changed = true;
-          }
-        } else {  // lists: edited as TOML text, checked by the table on Enter
-          char buf[512];
-          std::snprintf(buf, sizeof buf, "%s", p.valueText().c_str());
-          if (ImGui::InputText("##v", buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue)) {
-            try {
-              table.setFromText(p.key, buf, "gui");
-            } catch (const std::exception& e) {
-              message_ = e.what();
-            }
-          }
-        }
-        if (changed) p.origin = "gui";
+        editParam(table, p, message_);
         ImGui::PopID();
         ImGui::TableSetColumnIndex(2);
         ImGui::TextDisabled("%s", p.unit.c_str());
@@ -436,6 +480,157 @@ void WorkbenchUi::drawCasePanel(const RunStatus& status) {
     ImGui::EndDisabled();
   }
   ImGui::End();
+}
+
+namespace {
+
+bool isMeshFile(const std::filesystem::path& p) {
+  std::string e = p.extension().string();
+  if (e == ".gz") e = p.stem().extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e == ".stl" || e == ".obj" || e == ".ply" || e == ".off" || e == ".3ds" || e == ".dae";
+}
+
+}  // namespace
+
+const std::vector<std::string>& hullPanelKeys() {
+  static const std::vector<std::string> keys = {
+      "hull.file", "hull.unit", "hull.scale", "hull.forward", "hull.up", "hull.offset", "hull.mirror",
+      "condition.draft", "condition.trim", "condition.kg",
+      "bilge_keel.x_start", "bilge_keel.x_end", "bilge_keel.span", "bilge_keel.thickness", "bilge_keel.girth",
+      "stations.count", "stations.spacing"};
+  return keys;
+}
+
+std::vector<DirEntry> listDirectory(const std::filesystem::path& dir) {
+  std::vector<DirEntry> out;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, std::filesystem::directory_options::skip_permission_denied, ec)) {
+    std::error_code ec2;
+    const bool d = e.is_directory(ec2);
+    if (d || isMeshFile(e.path())) out.push_back({e.path().filename().string(), d});
+  }
+  std::sort(out.begin(), out.end(), [](const DirEntry& a, const DirEntry& b) {
+    return a.is_dir != b.is_dir ? a.is_dir : a.name < b.name;  // folders first
+  });
+  return out;
+}
+
+std::string WorkbenchUi::hullSignature() {
+  std::string sig;
+  if (case_ == nullptr) return sig;
+  for (const std::string& k : hullPanelKeys())
+    if (const cases::Param* p = case_->table().find(k)) sig += k + "=" + p->valueText() + ";";
+  return sig;
+}
+
+void WorkbenchUi::pollHullPreview() {
+  if (case_ == nullptr) return;
+  if (preview_.valid() && preview_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+    try {
+      render::HullFigure f = preview_.get();
+      f.revision = ++hullRevision_;
+      baseHull_ = std::move(f);
+      hull_ = baseHull_;
+      shownStations_.assign(1, 1e300);  // force updateActiveStations to redo the planes
+      previewError_.clear();
+    } catch (const std::exception& e) {
+      previewError_ = e.what();
+    }
+  }
+  const std::string sig = hullSignature();
+  if (previewSig_.empty()) previewSig_ = sig;  // the figure given at start shows the case as it is
+  if (sig != previewSig_ && !preview_.valid()) {
+    // Wait until the edit settles (typing a number changes it per key), then rebuild off the GUI thread.
+    if (sig != pendingSig_) pendingSig_ = sig, pendingSince_ = ImGui::GetTime();
+    if (ImGui::GetTime() - pendingSince_ < 0.3) return;
+    cases::HullSource h;
+    cases::ConditionInput c;
+    if (!case_->hullInput(h, c)) return;
+    int stations = 21;
+    std::string spacing = "uniform";
+    if (const cases::Param* p = case_->table().find("stations.count"))
+      if (auto* v = std::get_if<int*>(&p->target)) stations = **v;
+    if (const cases::Param* p = case_->table().find("stations.spacing"))
+      if (auto* v = std::get_if<std::string*>(&p->target)) spacing = **v;
+    previewSig_ = sig;
+    preview_ = std::async(std::launch::async, [h, c, stations, spacing] { return previewHullFigure(h, c, stations, spacing); });
+  }
+}
+
+void WorkbenchUi::drawHullEditor(cases::ParamTable& table, bool locked) {
+  if (table.find("hull.file") == nullptr) {
+    ImGui::TextDisabled("this case has no hull parameters (the test double runs a box section)");
+    return;
+  }
+  cases::Param* file = table.find("hull.file");
+  auto* filePath = std::get_if<std::string*>(&file->target);
+  ImGui::BeginDisabled(locked);
+  ImGui::TextUnformatted("mesh");
+  ImGui::SameLine();
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%s", filePath ? (*filePath)->c_str() : "");
+  ImGui::SetNextItemWidth(std::max(80.f, ImGui::GetContentRegionAvail().x - 150.f * fonts_.scale));
+  if (ImGui::InputText("##hullfile", buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue) && filePath)
+    **filePath = buf, file->origin = "gui";
+  ImGui::SameLine();
+  if (ImGui::SmallButton(browsing_ ? "Close" : "Browse")) {
+    browsing_ = !browsing_;
+    if (browseDir_.empty()) {
+      std::error_code ec;
+      const std::filesystem::path f = filePath ? std::filesystem::path(**filePath) : std::filesystem::path();
+      browseDir_ = f.has_parent_path() && std::filesystem::is_directory(f.parent_path(), ec)
+                       ? std::filesystem::absolute(f.parent_path(), ec).string()
+                       : std::filesystem::current_path(ec).string();
+    }
+    browseList_ = listDirectory(browseDir_);
+  }
+  ImGui::SameLine();
+  if (ImGui::SmallButton("default") && filePath) **filePath = "", file->origin = "gui";
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the embedded default hull");
+  if (browsing_) {
+    ImGui::TextDisabled("%s", browseDir_.c_str());
+    if (ImGui::BeginChild("##browser", ImVec2(-1.f, 7.5f * ImGui::GetTextLineHeightWithSpacing()), true)) {
+      std::string go;
+      if (ImGui::Selectable("..")) go = std::filesystem::path(browseDir_).parent_path().string();
+      for (const DirEntry& e : browseList_) {
+        const std::string label = e.is_dir ? e.name + "/" : e.name;
+        if (ImGui::Selectable(label.c_str())) {
+          const std::string full = (std::filesystem::path(browseDir_) / e.name).string();
+          if (e.is_dir) go = full;
+          else if (filePath) **filePath = full, file->origin = "gui", browsing_ = false;
+        }
+      }
+      if (!go.empty()) browseDir_ = go, browseList_ = listDirectory(browseDir_);
+    }
+    ImGui::EndChild();
+  }
+  if (ImGui::BeginTable("hullparams", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingStretchProp,
+                        ImVec2(0.f, std::max(40.f, ImGui::GetContentRegionAvail().y - ImGui::GetTextLineHeightWithSpacing())))) {
+    ImGui::TableSetupColumn("key", ImGuiTableColumnFlags_WidthStretch, 1.2f);
+    ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch, 1.0f);
+    ImGui::TableSetupColumn("unit", ImGuiTableColumnFlags_WidthFixed, 34.f * fonts_.scale);
+    for (const std::string& key : hullPanelKeys()) {
+      if (key == "hull.file") continue;  // above, with the browser
+      cases::Param* p = table.find(key);
+      if (p == nullptr) continue;
+      ImGui::TableNextRow();
+      ImGui::TableSetColumnIndex(0);
+      ImGui::TextUnformatted(p->key.c_str());
+      if (ImGui::IsItemHovered() && !p->help.empty()) ImGui::SetTooltip("%s", p->help.c_str());
+      ImGui::TableSetColumnIndex(1);
+      ImGui::PushID(p->key.c_str());
+      editParam(table, *p, message_);
+      ImGui::PopID();
+      ImGui::TableSetColumnIndex(2);
+      ImGui::TextDisabled("%s", p->unit.c_str());
+    }
+    ImGui::EndTable();
+  }
+  ImGui::EndDisabled();
+  if (!previewError_.empty()) ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1.f), "preview: %s", previewError_.c_str());
+  else if (preview_.valid()) ImGui::TextDisabled("updating the 3-D view ...");
+  else ImGui::TextDisabled("edits show in the 3-D view; Start runs them");
 }
 
 void WorkbenchUi::drawSectionPanel(const cases::RunSnapshot* liveSnap) {
@@ -576,6 +771,10 @@ void WorkbenchUi::drawTracesPanel(const cases::RunSnapshot* snap) {
       o.dashed = true;
       plots[0].series.push_back(std::move(o));
     }
+    if (showPrediction_) {
+      render::PlotSeries pred = predictedRollSeries(results_.view());
+      if (!pred.x.empty()) plots[0].series.push_back(std::move(pred));
+    }
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float spacing = ImGui::GetStyle().ItemSpacing.y;
     const float lastExtra = std::round(ImGui::GetFontSize() * 0.9f) + 6.f * fonts_.scale;  // the bottom plot's time labels
@@ -590,6 +789,15 @@ void WorkbenchUi::drawTracesPanel(const cases::RunSnapshot* snap) {
         else time_.lo = x.lo, time_.hi = x.hi, time_.autofit = false;
       }
     }
+  }
+  ImGui::End();
+}
+
+void WorkbenchUi::drawResultsPanel() {
+  placeWindow(rects_.results);
+  if (ImGui::Begin("Results  \xC2\xB7  roll damping###Results", nullptr, kPanel | ImGuiWindowFlags_NoScrollbar)) {
+    ImGui::Checkbox("Ikeda decay in the roll plot", &showPrediction_);
+    drawResultsContents(results_.view(), fonts_);
   }
   ImGui::End();
 }

@@ -6,6 +6,7 @@
 // RunSnapshot it is handed and never touches the simulation; what the user asks for comes
 // back as UiRequests for the caller to apply (through the Runner in the window).
 #include "app/workbench/camera_controller.hpp"
+#include "app/workbench/results.hpp"
 #include "app/workbench/run_case.hpp"
 #include "render/contour.hpp"
 #include "render/figure_renderer.hpp"
@@ -15,6 +16,8 @@
 #include "solver/cases/runner.hpp"
 
 #include <array>
+#include <filesystem>
+#include <future>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,7 +35,7 @@ struct TraceOverlay {
 TraceOverlay loadTraceCsv(const std::string& path);
 
 struct PanelRects {
-  render::RectF hull, run, kase, section, traces;
+  render::RectF hull, run, kase, section, traces, results;
 };
 
 /// Fixed layout for a W x H display (UI units) at UI scale `s`.
@@ -55,6 +58,21 @@ std::array<render::LinePlot, 4> tracePlots(const cases::TraceLog& trace);
 /// The flow of one station as the section view draws it, with the vorticity on a grid.
 render::SectionFlowFigure sectionFigure(const section::StationView& v, double beam, double draft, int ny, int nz);
 
+/// The keys the hull panel edits (all declared by the ship case; the panel only looks them up).
+const std::vector<std::string>& hullPanelKeys();
+
+struct DirEntry {
+  std::string name;
+  bool is_dir = false;
+};
+/// Folders and mesh files (stl, obj, ply, ... and .gz) of a directory, folders first.
+std::vector<DirEntry> listDirectory(const std::filesystem::path& dir);
+
+/// The 3-D view's figure of a hull input (loads the mesh, lays the keels, cuts the stations):
+/// seconds for a large mesh, so the panel calls it on a worker thread.
+render::HullFigure previewHullFigure(const cases::HullSource& hull, const cases::ConditionInput& condition, int stations,
+                                     const std::string& spacing);
+
 class WorkbenchUi {
  public:
   /// Needs a current GL context; `gl` must outlive the UI. `runCase` may be null (no case panel).
@@ -67,6 +85,8 @@ class WorkbenchUi {
   UiRequests draw(const std::shared_ptr<const cases::RunSnapshot>& snap, const RunStatus& status, int fbWidth, int fbHeight);
 
   [[nodiscard]] const PanelRects& rects() const { return rects_; }
+  /// The results panel's model: call setCase when a run of a case starts.
+  ResultsModel& results() { return results_; }
   /// The experiment for the roll plot, shifted so its largest heel is at t = 0.
   void setOverlay(TraceOverlay overlay);
   void setMessage(std::string m) { message_ = std::move(m); }
@@ -88,6 +108,10 @@ class WorkbenchUi {
   void drawCasePanel(const RunStatus& status);
   void drawSectionPanel(const cases::RunSnapshot* snap);
   void drawTracesPanel(const cases::RunSnapshot* snap);
+  void drawResultsPanel();
+  void drawHullEditor(cases::ParamTable& table, bool locked);
+  void pollHullPreview();
+  std::string hullSignature();
   void updateActiveStations(const cases::RunSnapshot* snap);
 
   render::UiFonts fonts_;
@@ -117,6 +141,17 @@ class WorkbenchUi {
   std::vector<std::shared_ptr<const cases::RunSnapshot>> history_;
   bool live_ = true;
   int historyIndex_ = 0;
+  // Hull panel: file browser and the 3-D preview rebuilt off the GUI thread after an edit.
+  bool browsing_ = false;
+  std::string browseDir_;
+  std::vector<DirEntry> browseList_;
+  std::future<render::HullFigure> preview_;
+  std::string previewSig_, pendingSig_, previewError_;
+  double pendingSince_ = 0;
+  std::uint64_t hullRevision_ = 1000;
+  // Results.
+  ResultsModel results_;
+  bool showPrediction_ = true;
   // Traces.
   render::PlotAxisView time_;
   std::array<render::PlotAxisView, 4> traceY_;

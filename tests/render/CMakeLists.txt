@@ -18,6 +18,20 @@ add_custom_target(ssfsrvm_update_render_references
   COMMENT "Rewriting tests/render/reference/*.png"
   VERBATIM)
 
+# The results panel: numbers against the analysers, and its picture from fixed data.
+if(TARGET ssfsrvm_workbench_ui)
+  ssfsrvm_add_gtest(ssfsrvm_results_tests
+    SOURCES results_test.cpp
+    LIBS ssfsrvm_workbench_ui ssfsrvm_render_offscreen
+    LABELS render)
+  target_compile_definitions(ssfsrvm_results_tests PRIVATE
+    SSFSRVM_RENDER_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
+  add_custom_command(TARGET ssfsrvm_update_render_references POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E env UPDATE_REFERENCES=1 $<TARGET_FILE:ssfsrvm_results_tests> --gtest_filter=ResultsImage.*
+    VERBATIM)
+  add_dependencies(ssfsrvm_update_render_references ssfsrvm_results_tests)
+endif()
+
 # Checks that a PNG exists, has the expected size and is not blank.
 add_executable(ssfsrvm_png_check png_check.cpp)
 target_link_libraries(ssfsrvm_png_check PRIVATE ssfsrvm_render ssfsrvm_warnings)

@@ -13,14 +13,16 @@ execute_process(
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "ssfsrvm-workbench under xvfb-run failed: ${rc}")
 endif()
-# Layout at 1280x800, scale 1 (computeWorkbenchLayout): hull 8,8 512x320; run 8,336 512x200;
-# case 8,544 512x248; section 528,8 744x400; traces 528,416 744x376.
+# Layout at 1280x800, scale 1 (computeWorkbenchLayout): hull 8,8 512x288; run 8,304 512x200;
+# case 8,512 512x280; section 528,8 744x368; traces 528,384 420x408; results 956,384 316x408.
 execute_process(COMMAND "${CHECKER}" "${OUTDIR}/window.png" --width 1280 --height 800 --min-fraction 0.3
-    --has 528,8,744,400,150,10,30    # section: positive blobs (red)
-    --has 528,8,744,400,20,40,150    # section: negative blobs (blue)
-    --has 528,416,744,376,204,51,26  # traces: the roll curve
-    --has 8,8,512,320,26,102,115     # hull: station plane outlines
-    --has 8,336,512,200,230,179,0    # run: the full progress bar
+    --has 528,8,744,368,150,10,30    # section: positive blobs (red)
+    --has 528,8,744,368,20,40,150    # section: negative blobs (blue)
+    --has 528,384,420,408,204,51,26  # traces: the roll curve
+    --has 8,8,512,288,26,102,115     # hull: station plane outlines
+    --has 8,304,512,200,230,179,0    # run: the full progress bar
+    --has 956,384,316,408,189,210,237  # results: the damping tables' header rows
+    --has 8,512,512,280,152,186,225  # case: the Case / Hull tabs
   RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "screenshot check failed: ${rc}")
@@ -36,7 +38,7 @@ foreach(f frame_00000.png frame_00002.png section_00002.png traces_00002.png fin
   endif()
 endforeach()
 execute_process(COMMAND "${COMPARE}" "${OUTDIR}/window.png" "${OUTDIR}/headless/final.png"
-    --tolerance 8 --max-fraction 0.002 --ignore 8,336,512,200
+    --tolerance 8 --max-fraction 0.002 --ignore 8,304,512,200
   RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "window and headless pictures differ")

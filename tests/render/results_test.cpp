@@ -1,0 +1,229 @@
+// The results panel: its numbers are the analysers' (decay.hpp on the run's trace, ikeda.hpp on
+// the case's hull) on fixed inputs; the decay is re-analysed by cycles, not per frame; and the
+// panel drawn off screen from fixed data matches its reference image.
+#include "app/workbench/results.hpp"
+#include "app/workbench/run_case.hpp"
+#include "app/workbench/synthetic_run.hpp"
+#include "app/cli/hull_options.hpp"
+#include "render/image.hpp"
+#include "render/offscreen_render.hpp"
+#include "solver/cases/hull_report.hpp"
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <numbers>
+
+namespace wb = ssfsrvm::workbench;
+namespace cs = ssfsrvm::cases;
+namespace an = ssfsrvm::analysis;
+namespace sr = ssfsrvm::render;
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// A finished synthetic decay (period 2.5 s, zeta 0.04, 10 deg), as the run publishes it.
+cs::RunSnapshot syntheticSnapshot(double t_end) {
+  wb::SyntheticCase c;
+  c.t_end = t_end;
+  c.step_delay_ms = 0;
+  c.blobs_per_cloud = 4;
+  auto sim = wb::makeSyntheticRun(c);
+  while (!sim->finished()) sim->step();
+  return sim->snapshot();
+}
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+}  // namespace
+
+TEST(Results, DecayNumbersAreTheAnalysers) {
+  const cs::RunSnapshot snap = syntheticSnapshot(12.0);
+  wb::ResultsModel m;
+  m.setCase(std::nullopt);
+  m.update(&snap);
+  ASSERT_TRUE(m.view().decay.has_value()) << m.view().decay_status;
+  const an::DecayResult ref = an::analyseDecay(wb::decayRecord(snap.trace));
+  const an::DecayResult& got = *m.view().decay;
+  EXPECT_EQ(got.period, ref.period);
+  EXPECT_EQ(got.zeta_mean, ref.zeta_mean);
+  ASSERT_EQ(got.half_cycles.size(), ref.half_cycles.size());
+  // The table's text is the analyser's numbers.
+  const std::vector<wb::ResultsRow> rows = wb::decayRows(m.view());
+  double logDec = 0, amp = 0;
+  for (const auto& h : ref.half_cycles) logDec += h.log_decrement, amp += h.amplitude;
+  logDec /= static_cast<double>(ref.half_cycles.size());
+  amp /= static_cast<double>(ref.half_cycles.size());
+  EXPECT_EQ(rows[0].computed, fmt("%.4f", ref.period));
+  EXPECT_EQ(rows[1].computed, fmt("%.3f", amp / kDeg));
+  EXPECT_EQ(rows[2].computed, fmt("%.4f", logDec));
+  EXPECT_EQ(rows[3].computed, fmt("%.5f", ref.zeta_mean));
+  // The test double is built with zeta 0.04 and T 2.5 s: the analysis reads them back.
+  EXPECT_NEAR(got.zeta_mean, 0.04, 0.004);
+  EXPECT_NEAR(got.period, 2.5 * std::sqrt(1.0), 0.05);
+  // Without particulars (no hull) there are no dimensional B1, B2.
+  EXPECT_EQ(rows[4].computed, "--");
+  EXPECT_EQ(wb::ikedaRows(m.view()).back().computed, "--");
+}
+
+TEST(Results, DecayIsAnalysedByCyclesNotPerFrame) {
+  const cs::RunSnapshot full = syntheticSnapshot(12.0);
+  wb::ResultsModel m;
+  m.setCase(std::nullopt);
+  // Feed the trace as it grows (a frame every 0.05 s of simulated time): about one analysis per
+  // period (2.5 s) plus the final one, not one per frame (240 frames).
+  cs::RunSnapshot s = full;
+  const std::size_t n = full.trace.size();
+  int frames = 0;
+  for (std::size_t k = 5; k <= n; k += 5) {
+    cs::TraceLog part;
+    for (std::size_t i = 0; i < k; ++i) part.push(full.trace[i]);
+    s.trace = part;
+    s.step = static_cast<long>(k);
+    s.steps = static_cast<long>(n);
+    m.update(&s);
+    ++frames;
+  }
+  EXPECT_GT(frames, 200);
+  EXPECT_GE(m.analyses(), 4);
+  EXPECT_LE(m.analyses(), 12 / 1 + 2);  // the first periods are guessed at 1 s until one is found
+  const int before = m.analyses();
+  m.update(&s);  // the same finished trace again: nothing to do
+  EXPECT_EQ(m.analyses(), before);
+  ASSERT_TRUE(m.view().decay.has_value());
+  EXPECT_EQ(m.view().decay->period, an::analyseDecay(wb::decayRecord(full.trace)).period);
+}
+
+TEST(Results, IkedaNumbersAreTheAnalysers) {
+  // The ship case as the workbench has it (embedded default hull with its bilge keels).
+  auto ship = wb::makeShipCase();
+  const std::optional<wb::ResultsCase> rc = ship->resultsCase();
+  ASSERT_TRUE(rc.has_value());
+  wb::IkedaRequest q;
+  q.omega = 2 * std::numbers::pi / 1.7;
+  q.amplitude = 4 * kDeg;
+  q.phi0 = 8 * kDeg;
+  q.t_end = 6;
+  const wb::IkedaEstimate e = wb::estimateIkeda(*rc, q);
+  // The same hull straight through the analysers.
+  const ssfsrvm::app::ResolvedHull r = ssfsrvm::app::resolveHull(rc->hull, rc->condition);
+  ASSERT_TRUE(r.condition.draft && r.condition.kg);
+  const an::IkedaHull h = an::ikedaHullFromMesh(r.loaded.mesh, *r.condition.draft, *r.condition.kg, r.keels, rc->ikeda_stations, 0,
+                                                rc->condition.rho, rc->nu, rc->g);
+  const an::IkedaComponents b = an::ikedaDamping(h, {*q.amplitude, *q.omega, rc->speed});
+  EXPECT_DOUBLE_EQ(e.b44[0], b.friction);
+  EXPECT_DOUBLE_EQ(e.b44[1], b.eddy);
+  EXPECT_DOUBLE_EQ(e.b44[3], b.wave);
+  EXPECT_DOUBLE_EQ(e.b44[4], b.bk_normal);
+  EXPECT_DOUBLE_EQ(e.b44[6], b.total());
+  EXPECT_GT(e.b44[4], 0.0);  // the default hull has bilge keels
+  EXPECT_DOUBLE_EQ(e.b_hat[6], an::bHat(h, b.total()));
+  EXPECT_DOUBLE_EQ(e.zeta, an::dampingRatio(h, b.total(), *q.omega));
+  wb::ResultsView v;
+  v.ikeda = e;
+  EXPECT_EQ(wb::ikedaRows(v).back().computed, fmt("%.5g", b.total()));
+  // The predicted decay starts at the release and decays.
+  ASSERT_FALSE(e.predicted.t.empty());
+  EXPECT_DOUBLE_EQ(e.predicted.phi.front(), q.phi0);
+  double late = 0;
+  for (std::size_t i = 0; i < e.predicted.t.size(); ++i)
+    if (e.predicted.t[i] > 4.0) late = std::max(late, std::abs(e.predicted.phi[i]));
+  EXPECT_LT(late, 0.95 * q.phi0);
+  EXPECT_GT(late, 0.0);
+}
+
+TEST(Results, ModelRunsIkedaOffTheCallingThreadOncePerCase) {
+  auto ship = wb::makeShipCase();
+  const cs::RunSnapshot snap = syntheticSnapshot(1.0);  // too short for a decay analysis
+  wb::ResultsModel m;
+  m.setCase(ship->resultsCase());
+  m.update(&snap);
+  EXPECT_EQ(m.view().ikeda_status, "computing ...");  // started, not waited for
+  m.wait();
+  ASSERT_TRUE(m.view().ikeda.has_value()) << m.view().ikeda_status;
+  for (int i = 0; i < 20; ++i) m.update(&snap);
+  m.wait();
+  EXPECT_EQ(m.estimates(), 1);  // no decay period to move to: one estimate for the case
+  // With the particulars the decay analysis gives dimensional B1, B2 (when it can run at all).
+  EXPECT_FALSE(m.view().decay.has_value());
+}
+
+// --- The panel's picture from fixed data ---------------------------------------------------------
+
+namespace {
+
+constexpr int kW = 340, kH = 420;
+
+wb::ResultsView fixedView() {
+  wb::ResultsView v;
+  an::DecayRecord rec;
+  for (int i = 0; i <= 2000; ++i) {
+    const double t = 0.01 * i;
+    rec.t.push_back(t);
+    rec.phi.push_back(10 * kDeg * std::exp(-0.12 * t) * std::cos(2 * std::numbers::pi * t / 2.0));
+  }
+  an::ShipParticulars sp;
+  sp.volume = 0.05, sp.gm = 0.03, sp.beam = 0.4;
+  v.decay = an::analyseDecay(rec, {}, sp);
+  wb::IkedaEstimate e;
+  e.omega = std::numbers::pi, e.amplitude = 4 * kDeg, e.speed = 0;
+  e.b44 = {0.05, 0.2, 0, 0.12, 0.15, 0.05, 0.57};
+  e.b_hat = {0.0005, 0.002, 0, 0.0012, 0.0015, 0.0005, 0.0057};
+  e.zeta = 0.035;
+  e.b1 = 0.3, e.b2 = 1.1, e.b1_hat = 0.003, e.b2_hat = 0.05;
+  for (int k = 0; k < 6; ++k) e.sweep_amplitude.push_back((1 + 1.8 * k) * kDeg), e.sweep_zeta.push_back(0.02 + 0.004 * k);
+  v.ikeda = e;
+  return v;
+}
+
+sr::Image renderResults(const wb::ResultsView& v) {
+  sr::OffscreenUi ui(kW, kH);
+  return ui.render(
+      [&] {
+        ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+        ImGui::SetNextWindowSize(ImVec2(kW, kH), ImGuiCond_Always);
+        ImGui::Begin("Results", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings);
+        wb::drawResultsContents(v, ui.fonts());
+        ImGui::End();
+      },
+      2);
+}
+
+}  // namespace
+
+TEST(ResultsImage, PanelMatchesReference) {
+  unsetenv("DISPLAY");
+  const sr::Image img = renderResults(fixedView());
+  const std::string ref = (std::filesystem::path(SSFSRVM_RENDER_REFERENCE_DIR) / "results_panel.png").string();
+  const char* u = std::getenv("UPDATE_REFERENCES");
+  if (u != nullptr && std::string(u) == "1") {
+    sr::writePng(img, ref);
+    GTEST_SKIP() << "UPDATE_REFERENCES=1: wrote " << ref;
+  }
+  ASSERT_TRUE(std::filesystem::exists(ref)) << ref << " is missing; build ssfsrvm_update_render_references";
+  const sr::Image expected = sr::readPng(ref);
+  ASSERT_EQ(expected.width, img.width);
+  ASSERT_EQ(expected.height, img.height);
+  // Same tolerance as the widget images (widget_image_test.cpp).
+  const double diff = sr::fractionDiffering(img, expected, 24);
+  if (diff > 0.005) {
+    const std::string actual = (std::filesystem::temp_directory_path() / "results_panel_actual.png").string();
+    sr::writePng(img, actual);
+    FAIL() << 100.0 * diff << " % of pixels differ from " << ref << "; this run's image: " << actual;
+  }
+  // A changed number changes the picture beyond the tolerance (the test can fail).
+  wb::ResultsView v = fixedView();
+  v.ikeda->b44[6] = 0.97;
+  v.ikeda->b44[1] = 0.61;
+  v.ikeda->b1 = 0.8;
+  EXPECT_GT(sr::fractionDiffering(img, renderResults(v), 24), 0.0);
+}
