@@ -53,6 +53,9 @@ int main(int argc, char** argv) {
       ->expected(0, 1)
       ->default_str("600");
   cli.add_option("--overlay", win.overlay_csv, "Experiment CSV for the roll plot (time and phi [rad] or roll_deg)");
+  cli.add_option("--tab", win.open_tab, "Bottom-left panel to show first: case (every parameter) or hull")
+      ->check(CLI::IsMember({"case", "hull"}));
+  cli.add_option("--browse", win.browse_dir, "Open the hull panel's file browser in this directory");
   cli.add_option("--export-dir", win.export_dir, "Directory for the PNG and CSV export buttons");
   cli.add_option("--ui-scale", uiScale, "UI scale (default: the monitor's; --headless: 1)");
   cli.add_flag("--headless", headlessMode, "No window: render the panels off screen (OSMesa) while the case runs");
@@ -109,6 +112,8 @@ int main(int argc, char** argv) {
       headless.ui_scale = uiScale > 0.f ? uiScale : 1.f;
       headless.overlay_csv = win.overlay_csv;
       headless.station_x_offset = xOffset;
+      headless.open_tab = win.open_tab;
+      headless.browse_dir = win.browse_dir;
       headless.case_path = casePath.empty() ? std::string("case.toml") : casePath;
       return workbench::runHeadless(std::move(figure), *runCase, headless);
     }

@@ -97,6 +97,8 @@ class ResultsModel {
   /// Blocks until a job in flight has finished and applies it (headless, tests).
   void wait();
   [[nodiscard]] const ResultsView& view() const { return view_; }
+  /// An estimate is being computed.
+  [[nodiscard]] bool busy() const { return job_.valid(); }
   /// Number of decay analyses and Ikeda estimates done (tests: they are not per frame).
   [[nodiscard]] int analyses() const { return analyses_; }
   [[nodiscard]] int estimates() const { return estimates_; }

@@ -142,6 +142,8 @@ int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindo
     ui.camera_input = !o.no_input;
     ui.case_path = o.case_path;
     ui.station_x_offset = o.station_x_offset;
+    ui.open_tab = o.open_tab;
+    ui.browse_dir = o.browse_dir;
     if (!o.overlay_csv.empty()) {
       try {
         ui.setOverlay(loadTraceCsv(o.overlay_csv));
@@ -240,7 +242,9 @@ int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindo
       const cases::RunState state = runner.state();
       const bool ended = state == cases::RunState::Finished || state == cases::RunState::Stopped ||
                          state == cases::RunState::Failed || state == cases::RunState::Idle;
-      if (!o.until_finished || ended) ++counted;
+      // until_finished: also the background jobs (the results' Ikeda estimate), for a picture that
+      // does not depend on how fast they were.
+      if (!o.until_finished || (ended && !ui.busy())) ++counted;
       const bool last = o.frames > 0 && counted >= o.frames;
       if (last && !o.screenshot_path.empty()) {
         render::writePng(render::readFramebufferRgba(gl, fbW, fbH), o.screenshot_path);
@@ -301,6 +305,8 @@ int runHeadless(render::HullFigure hull, RunCase& runCase, const HeadlessOptions
   ui.camera_input = false;
   ui.case_path = o.case_path;
   ui.station_x_offset = o.station_x_offset;
+  ui.open_tab = o.open_tab;
+  ui.browse_dir = o.browse_dir;
   if (!o.overlay_csv.empty()) {
     ui.setOverlay(loadTraceCsv(o.overlay_csv));
     ui.overlay_path = o.overlay_csv;

@@ -14,7 +14,7 @@ struct RunWindowOptions {
   std::string screenshot_path;  // save the last frame
   bool vsync = true;
   bool autostart = false;       // start the case at once
-  bool until_finished = false;  // frames count only once the run has finished (deterministic screenshots)
+  bool until_finished = false;  // frames count only once the run and the panels' jobs have finished (deterministic screenshots)
   bool no_input = false;        // ignore the mouse (tests: the pointer position must not matter)
   int bench_frames = 0;         // > 0: --bench-ui, print frame-time percentiles after this many frames
   float ui_scale = 0.f;         // 0: the monitor's content scale (at least 1)
@@ -22,6 +22,8 @@ struct RunWindowOptions {
   std::string overlay_csv;      // experiment for the roll plot
   std::string export_dir = "."; // where the PNG / CSV export buttons write
   double station_x_offset = 0;  // WorkbenchUi::station_x_offset
+  std::string open_tab;         // WorkbenchUi::open_tab
+  std::string browse_dir;       // WorkbenchUi::browse_dir
 };
 
 int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindowOptions& options);
@@ -35,6 +37,7 @@ struct HeadlessOptions {
   std::string overlay_csv;
   std::string case_path;
   double station_x_offset = 0;
+  std::string open_tab, browse_dir;
 };
 
 int runHeadless(render::HullFigure hull, RunCase& runCase, const HeadlessOptions& options);

@@ -427,8 +427,12 @@ void WorkbenchUi::drawCasePanel(const RunStatus& status) {
     // Two views of the one table: every key (Case) and the hull's keys with a file browser (Hull).
     bool hullTab = false;
     if (ImGui::BeginTabBar("casetabs")) {
-      if (ImGui::BeginTabItem("Case")) ImGui::EndTabItem();
-      if (ImGui::BeginTabItem("Hull")) hullTab = true, ImGui::EndTabItem();
+      // open_tab selects a tab once (command line, screenshots); afterwards the user does.
+      const ImGuiTabItemFlags pickHull = open_tab == "hull" ? ImGuiTabItemFlags_SetSelected : 0;
+      const ImGuiTabItemFlags pickCase = open_tab == "case" ? ImGuiTabItemFlags_SetSelected : 0;
+      if (ImGui::BeginTabItem("Case", nullptr, pickCase)) ImGui::EndTabItem();
+      if (ImGui::BeginTabItem("Hull", nullptr, pickHull)) hullTab = true, ImGui::EndTabItem();
+      if (!open_tab.empty() && ++openTabFrames_ >= 2) open_tab.clear();
       ImGui::EndTabBar();
     }
     if (hullTab) {
@@ -571,7 +575,8 @@ void WorkbenchUi::drawHullEditor(cases::ParamTable& table, bool locked) {
   char buf[512];
   std::snprintf(buf, sizeof buf, "%s", filePath ? (*filePath)->c_str() : "");
   ImGui::SetNextItemWidth(std::max(80.f, ImGui::GetContentRegionAvail().x - 150.f * fonts_.scale));
-  if (ImGui::InputText("##hullfile", buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue) && filePath)
+  if (ImGui::InputTextWithHint("##hullfile", "(embedded default hull)", buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue) &&
+      filePath)
     **filePath = buf, file->origin = "gui";
   ImGui::SameLine();
   if (ImGui::SmallButton(browsing_ ? "Close" : "Browse")) {
@@ -588,9 +593,13 @@ void WorkbenchUi::drawHullEditor(cases::ParamTable& table, bool locked) {
   ImGui::SameLine();
   if (ImGui::SmallButton("default") && filePath) **filePath = "", file->origin = "gui";
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("the embedded default hull");
+  if (!browse_dir.empty()) {  // opened from the command line
+    browseDir_ = browse_dir, browsing_ = true, browseList_ = listDirectory(browseDir_);
+    browse_dir.clear();
+  }
   if (browsing_) {
     ImGui::TextDisabled("%s", browseDir_.c_str());
-    if (ImGui::BeginChild("##browser", ImVec2(-1.f, 7.5f * ImGui::GetTextLineHeightWithSpacing()), true)) {
+    if (ImGui::BeginChild("##browser", ImVec2(-1.f, 5.5f * ImGui::GetTextLineHeightWithSpacing()), true)) {
       std::string go;
       if (ImGui::Selectable("..")) go = std::filesystem::path(browseDir_).parent_path().string();
       for (const DirEntry& e : browseList_) {
@@ -606,14 +615,24 @@ void WorkbenchUi::drawHullEditor(cases::ParamTable& table, bool locked) {
     ImGui::EndChild();
   }
   if (ImGui::BeginTable("hullparams", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingStretchProp,
-                        ImVec2(0.f, std::max(40.f, ImGui::GetContentRegionAvail().y - ImGui::GetTextLineHeightWithSpacing())))) {
+                        ImVec2(0.f, std::max(6.f * ImGui::GetFrameHeightWithSpacing(),
+                                             ImGui::GetContentRegionAvail().y - ImGui::GetTextLineHeightWithSpacing())))) {
     ImGui::TableSetupColumn("key", ImGuiTableColumnFlags_WidthStretch, 1.2f);
     ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch, 1.0f);
     ImGui::TableSetupColumn("unit", ImGuiTableColumnFlags_WidthFixed, 34.f * fonts_.scale);
+    std::string group;
     for (const std::string& key : hullPanelKeys()) {
       if (key == "hull.file") continue;  // above, with the browser
       cases::Param* p = table.find(key);
       if (p == nullptr) continue;
+      const std::string g = key.substr(0, key.find('.'));
+      if (g != group) {  // a tinted title row per table section
+        group = g;
+        ImGui::TableNextRow();
+        ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, ImGui::GetColorU32(ImVec4(0.95f, 0.85f, 0.60f, 1.f)));
+        ImGui::TableSetColumnIndex(0);
+        ImGui::TextUnformatted(g == "hull" ? "mesh: units and axes" : g == "condition" ? "condition" : g == "bilge_keel" ? "bilge keel (both sides)" : "stations");
+      }
       ImGui::TableNextRow();
       ImGui::TableSetColumnIndex(0);
       ImGui::TextUnformatted(p->key.c_str());

@@ -87,6 +87,8 @@ class WorkbenchUi {
   [[nodiscard]] const PanelRects& rects() const { return rects_; }
   /// The results panel's model: call setCase when a run of a case starts.
   ResultsModel& results() { return results_; }
+  /// A background job (Ikeda estimate, hull preview) is under way.
+  [[nodiscard]] bool busy() const { return results_.busy() || preview_.valid(); }
   /// The experiment for the roll plot, shifted so its largest heel is at t = 0.
   void setOverlay(TraceOverlay overlay);
   void setMessage(std::string m) { message_ = std::move(m); }
@@ -99,6 +101,10 @@ class WorkbenchUi {
   /// Added to a snapshot's station x to place its plane on the hull figure (hull frame): the
   /// ship run gives x in its translating frame, about the body centre.
   double station_x_offset = 0;
+  /// "hull" or "case": the bottom-left panel's tab to show first; "" leaves it to the user.
+  std::string open_tab;
+  /// Non-empty: the hull panel's file browser opens listing this directory.
+  std::string browse_dir;
   /// Experiment CSV path shown in the traces panel.
   std::string overlay_path;
 
@@ -143,6 +149,7 @@ class WorkbenchUi {
   int historyIndex_ = 0;
   // Hull panel: file browser and the 3-D preview rebuilt off the GUI thread after an edit.
   bool browsing_ = false;
+  int openTabFrames_ = 0;
   std::string browseDir_;
   std::vector<DirEntry> browseList_;
   std::future<render::HullFigure> preview_;

@@ -27,6 +27,25 @@ execute_process(COMMAND "${CHECKER}" "${OUTDIR}/window.png" --width 1280 --heigh
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "screenshot check failed: ${rc}")
 endif()
+# The ship case (embedded default hull, quasi-static stations, 2 s) with the Hull tab open: the
+# results panel's Ikeda estimate (worker thread) must have drawn its predicted decay into the roll
+# plot, and the hull panel its tinted section rows.
+execute_process(
+  COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x800x24" "${WORKBENCH}" --case-set numerics.t_end=2
+          --tab hull --autostart --until-finished --frames 30 --no-input --screenshot "${OUTDIR}/ship.png"
+  RESULT_VARIABLE rc TIMEOUT 120)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ssfsrvm-workbench (ship case) under xvfb-run failed: ${rc}")
+endif()
+execute_process(COMMAND "${CHECKER}" "${OUTDIR}/ship.png" --width 1280 --height 800 --min-fraction 0.3
+    --has 528,440,420,80,13,115,51   # traces, roll plot: Ikeda's predicted decay (green, dashed)
+    --has 528,440,420,80,204,51,26   # traces, roll plot: the computed roll
+    --has 956,384,316,408,189,210,237  # results: the tables
+    --has 8,512,512,280,242,217,153  # hull tab: tinted section rows
+  RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ship screenshot check failed: ${rc}")
+endif()
 execute_process(COMMAND "${WORKBENCH}" ${case_args} --headless --every 0.5 --out "${OUTDIR}/headless"
   RESULT_VARIABLE rc TIMEOUT 90)
 if(NOT rc EQUAL 0)
