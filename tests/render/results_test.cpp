@@ -4,6 +4,7 @@
 #include "app/workbench/results.hpp"
 #include "app/workbench/run_case.hpp"
 #include "app/workbench/synthetic_run.hpp"
+#include "app/workbench/workbench_ui.hpp"
 #include "app/cli/hull_options.hpp"
 #include "render/image.hpp"
 #include "render/offscreen_render.hpp"
@@ -226,4 +227,38 @@ TEST(ResultsImage, PanelMatchesReference) {
   v.ikeda->b44[1] = 0.61;
   v.ikeda->b1 = 0.8;
   EXPECT_GT(sr::fractionDiffering(img, renderResults(v), 24), 0.0);
+}
+
+// The hull panel's live preview: an edit of the case's table reaches the 3-D view through the
+// worker-thread rebuild (and nothing is rebuilt while nothing changes).
+TEST(HullPreview, EditingTheTableRedrawsTheHullView) {
+  unsetenv("DISPLAY");
+  auto ship = wb::makeShipCase();
+  cs::HullSource h;
+  cs::ConditionInput c;
+  ASSERT_TRUE(ship->hullInput(h, c));
+  sr::OffscreenUi off(1280, 800);
+  wb::WorkbenchUi ui(off.gl(), off.fonts(), wb::previewHullFigure(h, c, 21, "uniform"), ship.get());
+  ui.camera_input = false;
+  const wb::RunStatus idle;
+  auto frame = [&](int n) { return off.render([&] { ui.draw(nullptr, idle, 1280, 800); }, n); };
+  const sr::Image before = frame(2);
+  for (int i = 0; i < 30; ++i) frame(1);
+  EXPECT_FALSE(ui.busy());  // no edit, no rebuild
+  ship->table().setFromText("stations.count", "5", "test");
+  ship->table().setFromText("hull.no_bilge_keels", "true", "test");
+  int frames = 0;
+  sr::Image after = frame(1);
+  bool started = false;
+  while (frames < 400) {  // 0.3 s of UI time to settle (18 frames), then the rebuild
+    after = frame(1);
+    ++frames;
+    started = started || ui.busy();
+    if (started && !ui.busy()) break;
+  }
+  ASSERT_TRUE(started) << "no preview job after " << frames << " frames";
+  after = frame(2);
+  const sr::RectF r = ui.rects().hull;
+  const double diff = sr::fractionDiffering(wb::cropImage(before, r), wb::cropImage(after, r), 24);
+  EXPECT_GT(diff, 0.01);  // 21 strips with keels -> 5 without
 }

@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <thread>
 
 namespace wb = ssfsrvm::workbench;
@@ -226,4 +227,45 @@ TEST(WorkbenchRun, CropAndTracesCsv) {
   int rows = 1;
   for (std::string l; std::getline(in, l);) ++rows;
   EXPECT_EQ(rows, 6);  // t = 0 and five steps
+}
+
+// The hull panel edits keys the ship case declares (it declares none of its own), and its 3-D
+// preview follows the bilge-keel and station edits.
+TEST(WorkbenchHullPanel, KeysAreTheShipCasesAndThePreviewFollowsThem) {
+  auto ship = wb::makeShipCase();
+  cs::ParamTable& table = ship->table();
+  for (const std::string& k : wb::hullPanelKeys()) EXPECT_NE(table.find(k), nullptr) << k;
+  std::set<std::string> seen;
+  for (const auto& p : table.params()) EXPECT_TRUE(seen.insert(p.key).second) << "declared twice: " << p.key;
+
+  table.setFromText("hull.no_bilge_keels", "true", "test");
+  table.setFromText("stations.count", "7", "test");
+  cs::HullSource h;
+  cs::ConditionInput c;
+  ASSERT_TRUE(ship->hullInput(h, c));
+  const ssfsrvm::render::HullFigure bare = wb::previewHullFigure(h, c, 7, "uniform");
+  EXPECT_EQ(bare.stations.size(), 7u);
+  table.setFromText("bilge_keel.x_start", "1.1", "test");  // the default hull runs x = 0 .. 3 m
+  table.setFromText("bilge_keel.x_end", "1.9", "test");
+  table.setFromText("bilge_keel.span", "0.02", "test");
+  table.setFromText("bilge_keel.thickness", "0.002", "test");
+  ASSERT_TRUE(ship->hullInput(h, c));
+  const ssfsrvm::render::HullFigure keel = wb::previewHullFigure(h, c, 9, "uniform");
+  EXPECT_EQ(keel.stations.size(), 9u);
+  EXPECT_GT(keel.meshes.size(), bare.meshes.size());  // the keel's plates are drawn
+}
+
+TEST(WorkbenchHullPanel, BrowserListsFoldersFirstAndMeshesOnly) {
+  const auto dir = std::filesystem::temp_directory_path() / "ssfsrvm_browse_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "sub");
+  for (const char* f : {"b.stl", "a.obj", "hull.stl.gz", "notes.txt"}) std::ofstream(dir / f) << "x";
+  const std::vector<wb::DirEntry> e = wb::listDirectory(dir);
+  ASSERT_EQ(e.size(), 4u);
+  EXPECT_TRUE(e[0].is_dir);
+  EXPECT_EQ(e[0].name, "sub");
+  EXPECT_EQ(e[1].name, "a.obj");
+  EXPECT_EQ(e[2].name, "b.stl");
+  EXPECT_EQ(e[3].name, "hull.stl.gz");
+  std::filesystem::remove_all(dir);
 }
