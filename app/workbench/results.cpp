@@ -102,26 +102,35 @@ IkedaEstimate estimateIkeda(const ResultsCase& c, const IkedaRequest& q) {
 }
 
 std::vector<ResultsRow> decayRows(const ResultsView& v) {
-  std::vector<ResultsRow> rows;
-  const auto* d = v.decay ? &*v.decay : nullptr;
-  const auto* k = v.ikeda ? &*v.ikeda : nullptr;
-  auto ampMean = [&] {
-    double s = 0;
-    for (const auto& h : d->half_cycles) s += h.amplitude;
-    return d->half_cycles.empty() ? 0.0 : s / static_cast<double>(d->half_cycles.size());
+  // One column per decay (simulated, experiment) and Ikeda's values where it has them.
+  struct Col {
+    std::string period, amp, logdec, zeta, b1, b2, b1h, b2h;
   };
-  double logDec = 0;
-  if (d != nullptr)
-    for (const auto& h : d->half_cycles) logDec += h.log_decrement / static_cast<double>(d->half_cycles.size());
-  rows.push_back({"period T [s]", d ? num("%.4f", d->period) : "--", k ? num("%.4f", 2 * std::numbers::pi / k->omega) : "--"});
-  rows.push_back({"amplitude [deg]", d ? num("%.3f", ampMean() * kDeg) : "--", k ? num("%.3f", k->amplitude * kDeg) : "--"});
-  rows.push_back({"log decr. (half cycle)", d ? num("%.4f", logDec) : "--", ""});
-  rows.push_back({"zeta (mean)", d ? num("%.5f", d->zeta_mean) : "--", k ? num("%.5f", k->zeta) : "--"});
-  rows.push_back({"B1 [N m s]", d ? opt("%.5g", d->b1) : "--", k ? num("%.5g", k->b1) : "--"});
-  rows.push_back({"B2 [N m s^2]", d ? opt("%.5g", d->b2) : "--", k ? num("%.5g", k->b2) : "--"});
-  rows.push_back({"B1_hat", d ? opt("%.5f", d->b1_hat) : "--", k ? num("%.5f", k->b1_hat) : "--"});
-  rows.push_back({"B2_hat", d ? opt("%.5f", d->b2_hat) : "--", k ? num("%.5f", k->b2_hat) : "--"});
-  return rows;
+  auto column = [](const std::optional<analysis::DecayResult>& r) {
+    Col c{"--", "--", "--", "--", "--", "--", "--", "--"};
+    if (!r) return c;
+    double a = 0, ld = 0;
+    for (const auto& h : r->half_cycles) a += h.amplitude, ld += h.log_decrement;
+    const double n = static_cast<double>(std::max<std::size_t>(1, r->half_cycles.size()));
+    c.period = num("%.4f", r->period);
+    c.amp = num("%.3f", a / n * kDeg);
+    c.logdec = num("%.4f", ld / n);
+    c.zeta = num("%.5f", r->zeta_mean);
+    c.b1 = opt("%.5g", r->b1), c.b2 = opt("%.5g", r->b2), c.b1h = opt("%.5f", r->b1_hat), c.b2h = opt("%.5f", r->b2_hat);
+    return c;
+  };
+  const Col d = column(v.decay), x = column(v.experiment);
+  const auto* k = v.ikeda ? &*v.ikeda : nullptr;
+  return {
+      {"period [s]", d.period, k ? num("%.4f", 2 * std::numbers::pi / k->omega) : "--", x.period},
+      {"ampl. [deg]", d.amp, k ? num("%.3f", k->amplitude * kDeg) : "--", x.amp},
+      {"log decr./half", d.logdec, "", x.logdec},
+      {"zeta (mean)", d.zeta, k ? num("%.5f", k->zeta) : "--", x.zeta},
+      {"B1 [N m s]", d.b1, k ? num("%.5g", k->b1) : "--", x.b1},
+      {"B2 [N m s^2]", d.b2, k ? num("%.5g", k->b2) : "--", x.b2},
+      {"B1_hat", d.b1h, k ? num("%.5f", k->b1_hat) : "--", x.b1h},
+      {"B2_hat", d.b2h, k ? num("%.5f", k->b2_hat) : "--", x.b2h},
+  };
 }
 
 std::vector<ResultsRow> ikedaRows(const ResultsView& v) {
@@ -129,7 +138,7 @@ std::vector<ResultsRow> ikedaRows(const ResultsView& v) {
   std::vector<ResultsRow> rows;
   for (int i = 0; i < IkedaEstimate::kRows; ++i) {
     const auto u = static_cast<std::size_t>(i);
-    rows.push_back({names[i], v.ikeda ? num("%.5g", v.ikeda->b44[u]) : "--", v.ikeda ? num("%.5f", v.ikeda->b_hat[u]) : "--"});
+    rows.push_back({names[i], v.ikeda ? num("%.5g", v.ikeda->b44[u]) : "--", v.ikeda ? num("%.5f", v.ikeda->b_hat[u]) : "--", ""});
   }
   return rows;
 }
@@ -137,7 +146,7 @@ std::vector<ResultsRow> ikedaRows(const ResultsView& v) {
 render::LinePlot zetaPlot(const ResultsView& v) {
   render::LinePlot p;
   p.title = "zeta vs amplitude";
-  p.x_label = "amplitude [deg]";
+  p.x_label = "ampl. [deg]";
   p.y_label = "zeta";
   p.opaque_fill = false;
   if (v.decay && !v.decay->half_cycles.empty()) {
@@ -147,6 +156,16 @@ render::LinePlot zetaPlot(const ResultsView& v) {
     render::PlotSeries s;
     s.label = "decay (half cycles)";
     s.colour = {0.80f, 0.20f, 0.10f, 1.f};
+    for (const auto& [a, z] : pts) s.x.push_back(a), s.y.push_back(z);
+    p.series.push_back(std::move(s));
+  }
+  if (v.experiment && !v.experiment->half_cycles.empty()) {
+    std::vector<std::pair<float, float>> pts;
+    for (const auto& h : v.experiment->half_cycles) pts.emplace_back(static_cast<float>(h.amplitude * kDeg), static_cast<float>(h.zeta));
+    std::sort(pts.begin(), pts.end());
+    render::PlotSeries s;
+    s.label = v.experiment_label.empty() ? "experiment" : v.experiment_label;
+    s.colour = {0.15f, 0.15f, 0.18f, 0.9f};
     for (const auto& [a, z] : pts) s.x.push_back(a), s.y.push_back(z);
     p.series.push_back(std::move(s));
   }
@@ -180,10 +199,13 @@ void drawResultsContents(const ResultsView& v, const render::UiFonts& fonts) {
   // Dense rows: both tables fit the panel at 1280x800 without scrolling.
   ImGui::PushStyleVar(ImGuiStyleVar_CellPadding, ImVec2(4.f * s, 0.f));
   ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, ImVec2(6.f * s, 2.f * s));
-  auto table = [&](const char* id, const char* c1, const char* c2, const char* c3, const std::vector<ResultsRow>& rows) {
-    if (!ImGui::BeginTable(id, 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp)) return;
-    ImGui::TableSetupColumn(c1, ImGuiTableColumnFlags_WidthStretch, 1.45f);
+  auto table = [&](const char* id, const char* c1, const char* c2, const char* c3, const std::vector<ResultsRow>& rows,
+                   const char* c4 = nullptr) {
+    const int nc = c4 != nullptr ? 4 : 3;
+    if (!ImGui::BeginTable(id, nc, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp)) return;
+    ImGui::TableSetupColumn(c1, ImGuiTableColumnFlags_WidthStretch, nc == 4 ? 1.25f : 1.45f);
     ImGui::TableSetupColumn(c2, ImGuiTableColumnFlags_WidthStretch, 1.0f);
+    if (nc == 4) ImGui::TableSetupColumn(c4, ImGuiTableColumnFlags_WidthStretch, 1.0f);
     ImGui::TableSetupColumn(c3, ImGuiTableColumnFlags_WidthStretch, 0.9f);
     ImGui::TableHeadersRow();
     for (const ResultsRow& r : rows) {
@@ -192,14 +214,20 @@ void drawResultsContents(const ResultsView& v, const render::UiFonts& fonts) {
       ImGui::TextUnformatted(r.name.c_str());
       ImGui::TableSetColumnIndex(1);
       ImGui::TextUnformatted(r.computed.c_str());
-      ImGui::TableSetColumnIndex(2);
+      if (nc == 4) {
+        ImGui::TableSetColumnIndex(2);
+        ImGui::TextUnformatted(r.experiment.c_str());
+      }
+      ImGui::TableSetColumnIndex(nc - 1);
       ImGui::TextUnformatted(r.ikeda.c_str());
     }
     ImGui::EndTable();
   };
   if (ImGui::BeginTabBar("resultstabs")) {
     if (ImGui::BeginTabItem("Damping")) {
-      table("decay", "roll decay", "simulated", "Ikeda", decayRows(v));
+      const bool exp = v.experiment.has_value() || !v.experiment_status.empty();
+      table("decay", "roll decay", "simulated", "Ikeda", decayRows(v), exp ? "measured" : nullptr);
+      if (!v.experiment_status.empty()) ImGui::TextDisabled("experiment: %s", v.experiment_status.c_str());
       if (v.decay) ImGui::TextDisabled("%zu half cycles from t = %.2f s", v.decay->half_cycles.size(),
                                        v.decay->extrema.empty() ? 0.0 : v.decay->extrema.front().t);
       else if (!v.decay_status.empty()) ImGui::TextDisabled("decay: %s", v.decay_status.c_str());
@@ -242,10 +270,31 @@ void ResultsModel::setCase(std::optional<ResultsCase> c) {
   case_ = std::move(c);
   view_ = {};
   view_.ikeda_status = case_ ? "waiting for the run" : "no hull in this case";
+  analyseExperiment();  // the overlay stays; its B1, B2 wait for this case's particulars
   failed_ = false;
   analysedSamples_ = 0;
   analysedT_ = lastT_ = -1;
   reanalyse_ = false;
+}
+
+void ResultsModel::setExperiment(std::string label, analysis::DecayRecord record) {
+  experimentLabel_ = std::move(label);
+  experiment_ = std::move(record);
+  analyseExperiment();
+}
+
+void ResultsModel::analyseExperiment() {
+  view_.experiment.reset();
+  view_.experiment_label = experimentLabel_;
+  view_.experiment_status.clear();
+  if (experiment_.t.empty()) return;
+  std::optional<analysis::ShipParticulars> sp;
+  if (view_.ikeda) sp = view_.ikeda->particulars;
+  try {
+    view_.experiment = analysis::analyseDecay(experiment_, {}, sp);
+  } catch (const std::exception& e) {
+    view_.experiment_status = e.what();
+  }
 }
 
 void ResultsModel::wait() {
@@ -261,6 +310,7 @@ void ResultsModel::collect() {
     view_.ikeda_status.clear();
     ++estimates_;
     reanalyse_ = true;  // the decay's B1, B2 need the particulars the estimate brought
+    analyseExperiment();
   } catch (const std::exception& e) {
     view_.ikeda_status = e.what();
     failed_ = true;

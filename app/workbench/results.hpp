@@ -66,11 +66,14 @@ struct ResultsView {
   std::string decay_status;  // why there is no analysis yet
   std::optional<IkedaEstimate> ikeda;
   std::string ikeda_status;  // "computing ...", an error, or "no hull in this case"
+  // The experiment overlay through the same analyser (with the run's particulars for B1, B2).
+  std::optional<analysis::DecayResult> experiment;
+  std::string experiment_label, experiment_status;
 };
 
 /// Rows of the damping table as text (name, computed, Ikeda), shared by the panel and the tests.
 struct ResultsRow {
-  std::string name, computed, ikeda;
+  std::string name, computed, ikeda, experiment;
 };
 std::vector<ResultsRow> decayRows(const ResultsView& v);
 std::vector<ResultsRow> ikedaRows(const ResultsView& v);
@@ -94,6 +97,9 @@ class ResultsModel {
   /// Per frame: cheap unless the trace grew by a cycle (then the decay is analysed again) or
   /// the Ikeda job finished or has to be (re)started.
   void update(const cases::RunSnapshot* snap);
+  /// The experiment record (roll in rad) shown beside the run; analysed once here and again when
+  /// the run's particulars arrive. Empty t: none.
+  void setExperiment(std::string label, analysis::DecayRecord record);
   /// Blocks until a job in flight has finished and applies it (headless, tests).
   void wait();
   [[nodiscard]] const ResultsView& view() const { return view_; }
@@ -105,6 +111,9 @@ class ResultsModel {
 
  private:
   void analyse(const cases::TraceLog& trace);
+  void analyseExperiment();
+  analysis::DecayRecord experiment_;
+  std::string experimentLabel_;
   void collect();
   void launch(const IkedaRequest& r);
 

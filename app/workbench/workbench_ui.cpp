@@ -182,7 +182,7 @@ PanelRects computeWorkbenchLayout(float W, float H, float s) {
   const float secH = std::round(0.46f * H);
   r.section = {rx, m, rw, secH};
   // Traces and results share the bottom right: the traces need the width, the table less.
-  const float trW = std::round(0.57f * (rw - m));
+  const float trW = std::round(0.54f * (rw - m));
   const float bottomH = std::max(40.f, H - (secH + 3.f * m));
   r.traces = {rx, m + secH + m, trW, bottomH};
   r.results = {rx + trW + m, m + secH + m, rw - trW - m, bottomH};
@@ -828,6 +828,15 @@ void WorkbenchUi::setOverlay(TraceOverlay overlay) {
   for (std::size_t i = 0; i < overlay_.roll_deg.size(); ++i)
     if (std::abs(overlay_.roll_deg[i]) > std::abs(overlay_.roll_deg[peak])) peak = i;
   overlayShift_ = overlay_.t.empty() ? 0.f : -overlay_.t[peak];
+  // The results panel analyses the record as it does the run (time as read, roll in rad).
+  analysis::DecayRecord rec;
+  rec.source = overlay_.label;
+  for (std::size_t i = 0; i < overlay_.t.size(); ++i) {
+    if (!rec.t.empty() && !(overlay_.t[i] > rec.t.back())) continue;
+    rec.t.push_back(overlay_.t[i]);
+    rec.phi.push_back(overlay_.roll_deg[i] / kDeg);
+  }
+  results_.setExperiment(overlay_.label, std::move(rec));
 }
 
 render::Image cropImage(const render::Image& image, const render::RectF& rect, float scale) {

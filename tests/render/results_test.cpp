@@ -262,3 +262,24 @@ TEST(HullPreview, EditingTheTableRedrawsTheHullView) {
   const double diff = sr::fractionDiffering(wb::cropImage(before, r), wb::cropImage(after, r), 24);
   EXPECT_GT(diff, 0.01);  // 21 strips with keels -> 5 without
 }
+
+TEST(Results, ExperimentColumnIsTheAnalyserOnTheOverlay) {
+  an::DecayRecord rec;
+  rec.source = "fixed";
+  for (int i = 0; i <= 3000; ++i) {
+    const double t = 0.01 * i;
+    rec.t.push_back(t);
+    rec.phi.push_back(8 * kDeg * std::exp(-0.08 * t) * std::cos(2 * std::numbers::pi * t / 2.2));
+  }
+  wb::ResultsModel m;
+  m.setExperiment("fixed", rec);
+  m.setCase(std::nullopt);  // a new run keeps the overlay
+  ASSERT_TRUE(m.view().experiment.has_value()) << m.view().experiment_status;
+  const an::DecayResult ref = an::analyseDecay(rec);
+  EXPECT_EQ(m.view().experiment->period, ref.period);
+  const std::vector<wb::ResultsRow> rows = wb::decayRows(m.view());
+  EXPECT_EQ(rows[0].experiment, fmt("%.4f", ref.period));
+  EXPECT_EQ(rows[3].experiment, fmt("%.5f", ref.zeta_mean));
+  EXPECT_EQ(rows[0].computed, "--");  // nothing run yet
+  EXPECT_EQ(wb::zetaPlot(m.view()).series.size(), 1u);
+}

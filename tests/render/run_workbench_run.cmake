@@ -14,14 +14,14 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "ssfsrvm-workbench under xvfb-run failed: ${rc}")
 endif()
 # Layout at 1280x800, scale 1 (computeWorkbenchLayout): hull 8,8 512x288; run 8,304 512x200;
-# case 8,512 512x280; section 528,8 744x368; traces 528,384 420x408; results 956,384 316x408.
+# case 8,512 512x280; section 528,8 744x368; traces 528,384 397x408; results 933,384 339x408.
 execute_process(COMMAND "${CHECKER}" "${OUTDIR}/window.png" --width 1280 --height 800 --min-fraction 0.3
     --has 528,8,744,368,150,10,30    # section: positive blobs (red)
     --has 528,8,744,368,20,40,150    # section: negative blobs (blue)
-    --has 528,384,420,408,204,51,26  # traces: the roll curve
+    --has 528,384,397,408,204,51,26  # traces: the roll curve
     --has 8,8,512,288,26,102,115     # hull: station plane outlines
     --has 8,304,512,200,230,179,0    # run: the full progress bar
-    --has 956,384,316,408,189,210,237  # results: the damping tables' header rows
+    --has 933,384,339,408,189,210,237  # results: the damping tables' header rows
     --has 8,512,512,280,152,186,225  # case: the Case / Hull tabs
   RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
@@ -38,9 +38,9 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "ssfsrvm-workbench (ship case) under xvfb-run failed: ${rc}")
 endif()
 execute_process(COMMAND "${CHECKER}" "${OUTDIR}/ship.png" --width 1280 --height 800 --min-fraction 0.3
-    --has 528,440,420,80,13,115,51   # traces, roll plot: Ikeda's predicted decay (green, dashed)
-    --has 528,440,420,80,204,51,26   # traces, roll plot: the computed roll
-    --has 956,384,316,408,189,210,237  # results: the tables
+    --has 528,440,397,80,13,115,51   # traces, roll plot: Ikeda's predicted decay (green, dashed)
+    --has 528,440,397,80,204,51,26   # traces, roll plot: the computed roll
+    --has 933,384,339,408,189,210,237  # results: the tables
     --has 8,512,512,280,242,217,153  # hull tab: tinted section rows
   RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
