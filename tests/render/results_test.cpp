@@ -283,3 +283,28 @@ TEST(Results, ExperimentColumnIsTheAnalyserOnTheOverlay) {
   EXPECT_EQ(rows[0].computed, "--");  // nothing run yet
   EXPECT_EQ(wb::zetaPlot(m.view()).series.size(), 1u);
 }
+
+TEST(ResultsImage, ZetaAgainstAmplitudeMatchesReference) {
+  unsetenv("DISPLAY");
+  const wb::ResultsView v = fixedView();
+  const wb::ResultsView none;
+  const sr::LinePlot plot = wb::zetaPlot(v);
+  ASSERT_EQ(plot.series.size(), 2u);  // the decay's half cycles and Ikeda's sweep
+  EXPECT_EQ(wb::zetaPlot(none).series.size(), 0u);
+  sr::OffscreenUi ui(kW, 260);
+  const sr::Image img = ui.render([&] {
+    sr::PlotAxisView x, y;
+    sr::drawLinePlot(ImGui::GetBackgroundDrawList(), ImVec2(4, 4), ImVec2(kW - 4, 256), plot, x, y, ui.fonts());
+  });
+  const std::string ref = (std::filesystem::path(SSFSRVM_RENDER_REFERENCE_DIR) / "results_zeta.png").string();
+  const char* u = std::getenv("UPDATE_REFERENCES");
+  if (u != nullptr && std::string(u) == "1") {
+    sr::writePng(img, ref);
+    GTEST_SKIP() << "UPDATE_REFERENCES=1: wrote " << ref;
+  }
+  ASSERT_TRUE(std::filesystem::exists(ref)) << ref << " is missing; build ssfsrvm_update_render_references";
+  const sr::Image expected = sr::readPng(ref);
+  ASSERT_EQ(expected.width, img.width);
+  ASSERT_EQ(expected.height, img.height);
+  EXPECT_LE(sr::fractionDiffering(img, expected, 24), 0.005) << "differs from " << ref;
+}
