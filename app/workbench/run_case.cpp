@@ -39,8 +39,8 @@ class ShipRunCase final : public RunCase {
     condition = case_.condition;
     // The [bilge_keel] table as a keel of the hull source, so the 3-D view shows it too.
     const auto& k = case_.bilge_keel;
-    // app::resolveHull measures a keel's girth at the given draft: with a mass only, the view goes without it.
-    if (k.x_start && k.x_end && k.span > 0 && k.thickness > 0 && case_.condition.draft) {
+    // app::resolveHull measures a keel's girth at the given (or the default hull's) draft: with a mass only, the view goes without it.
+    if (k.x_start && k.x_end && k.span > 0 && k.thickness > 0 && (case_.condition.draft || case_.hull.hull.empty())) {
       char spec[160];
       int n = std::snprintf(spec, sizeof spec, "%.9g,%.9g,%.9g,%.9g", *k.x_start, *k.x_end, k.span, k.thickness);
       if (k.girth && n > 0) std::snprintf(spec + n, sizeof spec - static_cast<std::size_t>(n), ",%.9g", *k.girth);
