@@ -49,8 +49,8 @@ public:
   explicit FlowStation(const StationSpec& spec) : spec_(spec) {
     if (spec.viscous)
       throw InputError("station viscous",
-                       "the random vortex method is not coupled to the free-surface station yet: its loads are wrong "
-                       "(solver/section/README.md, issue 4); use viscous = false");
+                       "the random vortex method in the free-surface station is not validated: its eddy damping "
+                       "is 80% short of Ikeda's (solver/section/README.md, issue 4); use viscous = false");
     if (spec.viscous && !(spec.nu > 0)) throw InputError("station nu", fmt::format("must be positive ({})", spec.nu));
     if (spec.viscous && spec.core < 0) throw InputError("station core", fmt::format("must be >= 0 ({})", spec.core));
     rebuild(nullptr);
@@ -165,9 +165,12 @@ public:
     const auto ev = flow_->evaluate(t, eta_, phi_, k.v);
     l.added_mass = flow_->addedMass();
     l.rest = ev.rest + flow_->hydrostatic(k.x);
-    if (vortices_) {
-      l.viscous = vortices_->loads(*flow_, phi_, k.v);
-      l.rest += l.viscous;
+    if (vortices_ && vortices_->hasWallLoad()) {
+      // The wall-pressure load of the last step replaces the potential formula, whose rest jumps at
+      // every creation (the new blobs' phi_ext is not in its rate). Its part proportional to the
+      // body acceleration is -A a of that step: put back, so that rest - A a is the wall load.
+      l.rest = flow_->hydrostatic(k.x) + vortices_->wallLoad() + flow_->addedMass() * last_acc_;
+      l.viscous = viscous_;
     }
     return l;
   }
@@ -181,6 +184,7 @@ public:
       de = ev.deta, dp = ev.dphi;
     };
     VectorXd e1, p1, e2, p2, e3, p3, e4, p4;
+    const Vec3d rest0 = vortices_ && flow_->hasBody() ? flow_->evaluate(t, eta_, phi_, m.start.v).rest : Vec3d::Zero();
     rate(0.0, eta_, phi_, e1, p1);
     rate(0.5, eta_ + 0.5 * dt * e1, phi_ + 0.5 * dt * p1, e2, p2);
     rate(0.5, eta_ + 0.5 * dt * e2, phi_ + 0.5 * dt * p2, e3, p3);
@@ -188,7 +192,18 @@ public:
     eta_ += dt / 6 * (e1 + 2 * e2 + 2 * e3 + e4);
     phi_ += dt / 6 * (p1 + 2 * p2 + 2 * p3 + p4);
     (void)n;
-    if (vortices_) vortices_->step(*flow_, phi_, m.end.v, body_ ? &*body_ : nullptr, dt);
+    if (vortices_) {
+      // The potential formula's load over the step (its rest at both ends, the added mass times the
+      // mean acceleration) ...
+      const Vec3d pot = flow_->hasBody() ? Vec3d(0.5 * (rest0 + flow_->evaluate(t + dt, eta_, phi_, m.end.v).rest) -
+                                                 flow_->addedMass() * (m.end.v - m.start.v) / dt)
+                                         : Vec3d::Zero();
+      vortices_->step(*flow_, phi_, m.end.v, body_ ? &*body_ : nullptr, dt);
+      // ... and the wall-pressure load over the same interval (station_vortices.hpp): their
+      // difference is the vortical remainder, reported with the next loads() (half a step late).
+      viscous_ = vortices_->hasWallLoad() ? Vec3d(vortices_->wallLoad() - pot) : Vec3d::Zero();
+      last_acc_ = (m.end.v - m.start.v) / dt;
+    }
     ++steps_;
     if (spec_.flow.smooth_every > 0 && steps_ % spec_.flow.smooth_every == 0) flow_->smooth(eta_, phi_);
     time_ = t + dt;
@@ -232,6 +247,7 @@ private:
   VectorXd eta_, phi_;
   Eigen::Vector3d x_ = Eigen::Vector3d::Zero();
   long steps_ = 0;
+  Vec3d viscous_ = Vec3d::Zero(), last_acc_ = Vec3d::Zero();
 };
 
 }  // namespace

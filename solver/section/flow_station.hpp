@@ -18,9 +18,9 @@
 // body condition): the pressure of a steadily deforming section is right, the transient of its
 // onset is not.
 // Viscous mode (StationSpec::viscous): makeFlowStation throws InputError. The wiring to
-// vortex/station_vortices is in place behind that check, but the loads are wrong: a forced roll of
-// Ikeda's section A gave B44 = -3.2 N m s/m, where the potential part alone gives +0.09 and Ikeda's
-// eddy damping is about +0.6 (solver/section/README.md, "Not done (issue 4)").
+// vortex/station_vortices is in place behind that check (the wall-pressure load of the last step in
+// rest), but its eddy damping in a forced roll of Ikeda's section A is 0.15 N m s/m against the
+// data's 0.77 (solver/section/README.md, "Not done (issue 4)").
 // Loops: one loop piercing the surface is the body; loops entirely above z = 0 are dry and only
 // drawn; a submerged loop or a second piercing loop throws InputError (the Cauchy domain has one
 // body chain).

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "solver/fast/velocity.hpp"
+#include "solver/section/loads.hpp"
 
 namespace ssfsrvm::section::vortex {
 
@@ -161,6 +162,16 @@ void StationVortices::reflect(const SectionFlow& flow, const Contour* body, cplx
 void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, const Vec3d& vel, const Contour* body,
                            double dt) {
   const Domain& d = flow.domain();
+  // 0. The wall load over the interval since the last creation (before this one's flux).
+  if (flow.hasBody()) {
+    const auto wb = wallPotential(flow, phi, vel, &mismatch_);
+    if (w_after_.size() == wb.size()) {
+      std::vector<double> val(d.size(), 0.0);
+      for (std::size_t k = 0; k < d.body.size(); ++k) val[d.body[k]] = (wb[k] - w_after_[k]) / dt;
+      wall_load_ = rho_ * bodyIntegral(d, val, flow.spec().ref) + friction(flow);
+      has_wall_load_ = true;
+    }
+  }
   // 1. Creation.
   if (flow.hasBody()) {
     const auto f = flow.solveBoundary(phi, vel);
@@ -180,6 +191,7 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
       budget_.created_abs += std::abs(g);
     }
   }
+  if (flow.hasBody()) w_after_ = wallPotential(flow, phi, vel);
   if (z_.empty()) return;
   // 2. Convection (Heun).
   const std::vector<cplx> z0 = z_;
@@ -204,6 +216,11 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
   }
   // 5. Removal in the beaches.
   const double keep = d.half_length - flow.spec().beach.length;
+  bool any = false;
+  for (cplx p : z_) any = any || std::abs(p.real()) > keep || p.imag() > -kSurfaceBand * core_;
+  std::vector<double> w_kept;
+  removal_load_ = Vec3d::Zero();
+  if (any && flow.hasBody()) w_kept = wallPotential(flow, phi, vel);
   std::size_t n = 0;
   for (std::size_t j = 0; j < z_.size(); ++j) {
     if (std::abs(z_[j].real()) > keep || z_[j].imag() > -kSurfaceBand * core_) {
@@ -213,6 +230,13 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
     z_[n] = z_[j], g_[n] = g_[j], u_[n] = u_[j], ++n;
   }
   z_.resize(n), g_.resize(n), u_.resize(n);
+  if (!w_kept.empty()) {
+    // Diagnostic: the load of the removal's jump of W if it were spread over this step.
+    const auto w_gone = wallPotential(flow, phi, vel);
+    std::vector<double> val(d.size(), 0.0);
+    for (std::size_t k = 0; k < d.body.size(); ++k) val[d.body[k]] = (w_gone[k] - w_kept[k]) / dt;
+    removal_load_ = rho_ * bodyIntegral(d, val, flow.spec().ref);
+  }
   budget_.total = 0;
   for (double g : g_) budget_.total += g;
 }
@@ -232,6 +256,56 @@ Vec3d StationVortices::loads(const SectionFlow& flow, const Eigen::VectorXd& phi
     for (std::size_t j = 0; j < z_.size(); ++j) omega += g_[j] * std::exp(-std::norm(m - z_[j]) / d2) / (kPi * d2);
     // Force on the body: -p N ds with p = -rho u_s^2 / 2, plus the friction mu omega t ds.
     const cplx dF = (0.5 * rho_ * s[k] * s[k] * N + mu * omega * t) * ds;
+    const cplx r = m - ref;
+    F(0) += dF.real();
+    F(1) += dF.imag();
+    F(2) += r.real() * dF.imag() - r.imag() * dF.real();
+  }
+  return F;
+}
+
+}  // namespace ssfsrvm::section::vortex
+
+namespace ssfsrvm::section::vortex {
+
+std::vector<double> StationVortices::wallPotential(const SectionFlow& flow, const Eigen::VectorXd& phi, const Vec3d& vel,
+                                                   double* mismatch) const {
+  const Domain& d = flow.domain();
+  const auto f = flow.solveBoundary(phi, vel);
+  std::vector<cplx> mids;
+  for (std::size_t k = 0; k + 1 < d.body.size(); ++k) mids.push_back(0.5 * (d.z[d.body[k]] + d.z[d.body[k + 1]]));
+  std::vector<cplx> w;
+  velocity(mids, w);
+  auto surfaceIndex = [&](int node) -> Eigen::Index {
+    const auto& s = flow.surfaceNodes();
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (s[i] == node) return static_cast<Eigen::Index>(i);
+    return -1;
+  };
+  const Eigen::Index i0 = surfaceIndex(d.body.front()), i1 = surfaceIndex(d.body.back());
+  std::vector<double> W(d.body.size());
+  W[0] = i0 >= 0 ? phi(i0) : 0.0;
+  for (std::size_t k = 0; k + 1 < d.body.size(); ++k) {
+    const cplx dz = d.z[d.body[k + 1]] - d.z[d.body[k]];
+    // d phi_p along the panel + the blobs' tangential velocity at its midpoint times its length.
+    W[k + 1] = W[k] + (f[d.body[k + 1]].real() - f[d.body[k]].real()) + (w[k] * dz).real();
+  }
+  if (mismatch) *mismatch = i1 >= 0 ? W.back() - phi(i1) : 0.0;
+  return W;
+}
+
+Vec3d StationVortices::friction(const SectionFlow& flow) const {
+  const Domain& d = flow.domain();
+  const cplx ref = flow.spec().ref;
+  const double mu = rho_ * nu_, d2 = core_ * core_;
+  Vec3d F = Vec3d::Zero();
+  for (std::size_t k = 0; k + 1 < d.body.size(); ++k) {
+    const cplx a = d.z[d.body[k]], b = d.z[d.body[k + 1]], m = 0.5 * (a + b);
+    const double ds = std::abs(b - a);
+    const cplx t = (b - a) / ds;
+    double omega = 0;
+    for (std::size_t j = 0; j < z_.size(); ++j) omega += g_[j] * std::exp(-std::norm(m - z_[j]) / d2) / (kPi * d2);
+    const cplx dF = mu * omega * t * ds;
     const cplx r = m - ref;
     F(0) += dF.real();
     F(1) += dF.imag();

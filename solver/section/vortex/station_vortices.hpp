@@ -1,10 +1,9 @@
 #pragma once
-// PROTOTYPE: this is not used yet (flow_station refuses viscous = true). What works (test_station_vortices):
-// the field in the section flow's boundary data, and creation that takes the rms slip of a rolling
-// circle from 0.14 to 0.047 m/s with a bounded circulation afterwards. What is wrong: the loads.
-// phi_t misses the jump of phi at creation (the creation rate of the blobs' potential and of phi_p),
-// so -rho phi_t on the body is not the vortical pressure. The wall-pressure integral of the creation
-// flux, or a finite difference of the total potential on the body over the step, would replace it.
+// PROTOTYPE: not used yet (flow_station refuses viscous = true). What works (test_station_vortices):
+// the field in the section flow's boundary data; creation that takes the rms slip of a rolling
+// circle from 0.14 to 0.047 m/s; the wall potential's circuit; bit-for-bit repeats. The loads:
+// wallLoad() (the NS wall relation over a step, below) gives positive eddy damping in a forced roll
+// of Ikeda's rectangle A, but 80% short of the data (solver/section/README.md).
 //
 // The vortex blobs of one station plane with a free surface (the viscous mode of flow_station):
 // an ExternalField for the section flow (external_field.hpp) plus the random-vortex step.
@@ -71,6 +70,21 @@ public:
   void step(const SectionFlow& flow, const Eigen::VectorXd& phi, const Vec3d& vel, const Contour* body, double dt);
   // Viscous loads (N/m, N m/m about the flow's ref) for the present state.
   Vec3d loads(const SectionFlow& flow, const Eigen::VectorXd& phi, const Vec3d& vel) const;
+  // The total load on the body over the last interval between two creations (step() sets it):
+  // the wall pressure p = -rho (W_before(t + dt) - W_after(t)) / dt + the skin friction, with
+  // W(s) = Phi_surface(starboard waterline) + int_wl^s u_wall . t ds the potential of the wall
+  // velocity (inside the blob layer), integrated along the wall from the waterline: the NS wall
+  // relation dp/ds = -rho a . t - mu d omega / dn over a step, the flux being the created
+  // circulation (method.md section 5). Zero before the second creation.
+  const Vec3d& wallLoad() const { return wall_load_; }
+  bool hasWallLoad() const { return has_wall_load_; }
+  // W at the body nodes (indexed as Domain::body) and the port-waterline mismatch
+  // W(port) - Phi_surface(port waterline), the circulation defect of the path.
+  std::vector<double> wallPotential(const SectionFlow& flow, const Eigen::VectorXd& phi, const Vec3d& vel,
+                                    double* mismatch = nullptr) const;
+  double lastMismatch() const { return mismatch_; }
+  // Diagnostic: the part of the next wall load that is the removal (surface band, beaches) of this step.
+  const Vec3d& removalLoad() const { return removal_load_; }
 
   const std::vector<cplx>& positions() const { return z_; }
   const std::vector<double>& circulations() const { return g_; }
@@ -83,6 +97,7 @@ public:
 
 private:
   std::vector<cplx> blobVelocity(const SectionFlow& flow, const std::vector<cplx>& f) const;
+  Vec3d friction(const SectionFlow& flow) const;  // mu omega_wall along t, omega from the kernels
   void reflect(const SectionFlow& flow, const Contour* body, cplx from, cplx& to) const;
 
   double nu_, core_, rho_;
@@ -92,6 +107,10 @@ private:
   cplx c_ = 0;
   bool has_centre_ = false;
   StationVortexBudget budget_;
+  std::vector<double> w_after_;  // W just after the last creation
+  Vec3d wall_load_ = Vec3d::Zero(), removal_load_ = Vec3d::Zero();
+  bool has_wall_load_ = false;
+  double mismatch_ = 0;
 };
 
 }  // namespace ssfsrvm::section::vortex

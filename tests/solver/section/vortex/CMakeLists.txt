@@ -14,3 +14,8 @@ target_include_directories(test_solver_section_vortex_validation PRIVATE ${CMAKE
 # The convergence study of the impulsive cylinder (not a test; `--target bench_vortex_cylinder`).
 add_executable(bench_vortex_cylinder EXCLUDE_FROM_ALL bench_vortex_cylinder.cpp)
 target_link_libraries(bench_vortex_cylinder PRIVATE ssfsrvm_solver ssfsrvm_warnings)
+
+# Forced roll of Ikeda's section A, the parts of the viscous wall load (not a test;
+# `--target bench_viscous_roll_parts`, solver/section/README.md).
+add_executable(bench_viscous_roll_parts EXCLUDE_FROM_ALL bench_viscous_roll_parts.cpp)
+target_link_libraries(bench_viscous_roll_parts PRIVATE ssfsrvm_solver ssfsrvm_warnings)

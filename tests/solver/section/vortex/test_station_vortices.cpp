@@ -52,3 +52,72 @@ TEST(StationVortices, CreationCancelsMostOfTheSlipOfARollingCircle) {
   EXPECT_NEAR(vort->budget().total, circ1, 0.1 * std::abs(circ1));
   EXPECT_LT(std::abs(vort->budget().residual()), 1e-12);
 }
+
+namespace {
+// The rolling circle of the test above, as a flow with its field.
+struct RollingCircle {
+  Contour body = circleSection(0.14, 0, 1024);
+  FlowSpec f;
+  std::shared_ptr<vortex::StationVortices> vort;
+  std::unique_ptr<SectionFlow> flow;
+  explicit RollingCircle(std::uint64_t seed) {
+    f.domain.depth = 0.78;
+    f.domain.half_length = 6.4;
+    f.domain.body_panels = 60;
+    f.domain.fs_dx = 0.078;
+    f.domain.fs_dx_near = 0.01;
+    f.domain.fs_growth = 1.15;
+    f.domain.closure_dx_max = 0.2;
+    f.beach = {2.3, 6.28};
+    vort = std::make_shared<vortex::StationVortices>(1e-6, 0.01, 1000, seed);
+    vort->setCentre({0, -0.07});
+    flow = std::make_unique<SectionFlow>(&body, f, vort);
+  }
+};
+}  // namespace
+
+// The wall potential W (the wall velocity integrated along the wall from the starboard waterline,
+// station_vortices.hpp). Without blobs it is the potential phi_p on the body nodes (to round-off).
+// With blobs, W(port) - Phi(port) closes the circuit wall + surface + walls + bottom, which runs with
+// the fluid on its right (clockwise), so it is minus the circulation of the fluid inside it: the
+// blobs' total, less the part of the Gaussian cores that lies inside the body (born one core off
+// the wall: (1 - erf(1)) / 2 = 8% of a fresh blob). Measured after 5 creations: 0.05715 against
+// -0.06179 (92%); accepted within 15% of the total.
+TEST(StationVortices, WallPotentialClosesOnTheCirculation) {
+  RollingCircle c(1);
+  const Eigen::VectorXd phi = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(c.flow->surfaceSize()));
+  const Vec3d vel(0, 0, 1.0);
+  const auto f = c.flow->solveBoundary(phi, vel);
+  double mis = 1;
+  const auto w0 = c.vort->wallPotential(*c.flow, phi, vel, &mis);
+  const auto& body = c.flow->domain().body;
+  double worst = 0;
+  for (std::size_t k = 0; k < body.size(); ++k) worst = std::max(worst, std::abs(w0[k] - f[body[k]].real()));
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_LT(std::abs(mis), 1e-12);
+  for (int i = 0; i < 5; ++i) c.vort->step(*c.flow, phi, vel, &c.body, 1e-3);
+  c.vort->wallPotential(*c.flow, phi, vel, &mis);
+  const double total = c.vort->budget().total;
+  fmt::print("wall circuit {:.5g} m^2/s, blobs' total {:.5g} m^2/s\n", mis, total);
+  EXPECT_GT(std::abs(total), 1e-3);
+  EXPECT_NEAR(-mis, total, 0.15 * std::abs(total));
+  EXPECT_LT(std::abs(c.vort->budget().residual()), 1e-12 * c.vort->budget().created_abs);
+}
+
+// A run repeats bit for bit from its seed (creation, Heun, walk, reflection), and another seed differs.
+TEST(StationVortices, RepeatsBitForBitFromItsSeed) {
+  auto run = [](std::uint64_t seed) {
+    RollingCircle c(seed);
+    const Eigen::VectorXd phi = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(c.flow->surfaceSize()));
+    for (int i = 0; i < 4; ++i) c.vort->step(*c.flow, phi, Vec3d(0, 0, 1.0), &c.body, 1e-3);
+    return std::make_pair(c.vort->positions(), c.vort->wallLoad());
+  };
+  const auto a = run(7), b = run(7), d = run(8);
+  ASSERT_EQ(a.first.size(), b.first.size());
+  ASSERT_FALSE(a.first.empty());
+  for (std::size_t j = 0; j < a.first.size(); ++j) EXPECT_EQ(a.first[j], b.first[j]);
+  EXPECT_EQ(a.second, b.second);
+  bool differs = false;
+  for (std::size_t j = 0; j < std::min(a.first.size(), d.first.size()); ++j) differs = differs || a.first[j] != d.first[j];
+  EXPECT_TRUE(differs);
+}

@@ -1,0 +1,23 @@
+// The parts of the viscous wall load in the forced roll of Ikeda's rectangle A (viscous_roll.hpp).
+// Not a test (`--target bench_viscous_roll_parts`). Args: panels steps_per_period cycles seed amp_rad.
+#include <cstdlib>
+#include <fmt/format.h>
+
+#include <Eigen/Core>
+
+#include "viscous_roll.hpp"
+
+int main(int argc, char** argv) {
+  Eigen::setNbThreads(1);
+  const int panels = argc > 1 ? std::atoi(argv[1]) : 40;
+  const int per = argc > 2 ? std::atoi(argv[2]) : 60;
+  const int cycles = argc > 3 ? std::atoi(argv[3]) : 3;
+  const unsigned long seed = argc > 4 ? std::strtoul(argv[4], nullptr, 10) : 1;
+  const double amp = argc > 5 ? std::atof(argv[5]) : 0.23;
+  const auto r = ssfsrvm::section::test::viscousRoll(panels, per, cycles, seed, amp);
+  fmt::print("panels {} per {} cycles {} seed {} amp {} core {:.4f}: B44 wall {:.4f}, potential {:.4f}, -rho phi_t with "
+             "blobs {:.4f}, removal part of wall {:.4f}, power {:.4g} W/m; blobs {}, total {:.4g}, removed {:.4g}, "
+             "created |G| {:.4g}, circuit {:.4g}\n",
+             panels, per, cycles, seed, amp, r.core, r.b44_wall, r.b44_potential, r.b44_phi_t, r.b44_removal, r.power,
+             r.blobs, r.budget.total, r.budget.removed, r.budget.created_abs, r.circuit);
+}

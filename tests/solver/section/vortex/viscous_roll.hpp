@@ -1,0 +1,80 @@
+#pragma once
+// Forced roll of Ikeda's rectangle A (B 0.28 m, d 0.112 m, sharp bilges, roll about the waterline
+// centre, omega_hat 0.751, T = 1.00 s) on SectionFlow + StationVortices directly, the loop of
+// flow_station's advance: B44 from the wall load (station_vortices.hpp), from -rho phi_t with the
+// blobs, and the part of the wall load that is the removal of blobs; the potential B44 is the flow
+// without blobs (same loop, no vortices). Shared by bench_viscous_roll_parts and the validation test.
+#include <cmath>
+#include <memory>
+
+#include "solver/section/vortex/station_vortices.hpp"
+
+namespace ssfsrvm::section::test {
+
+struct ViscousRoll {
+  double b44_wall = 0, b44_phi_t = 0, b44_removal = 0, b44_potential = 0, core = 0, circuit = 0;
+  double power = 0;  // mean power the body puts into the fluid over the analysed cycle, W/m
+  std::size_t blobs = 0;
+  vortex::StationVortexBudget budget;
+};
+
+inline ViscousRoll viscousRoll(int panels, int per, int cycles, std::uint64_t seed, double amp) {
+  ViscousRoll out;
+  for (int visc = 0; visc < 2; ++visc) {
+    const double T = 2 * M_PI / (0.751 / std::sqrt(0.14 / 9.81));
+    const double w = 2 * M_PI / T, lam = 9.81 * T * T / (2 * M_PI), dt = T / per;
+    const Contour body = rectangleSection(0.28, 0.112, 0.0, 0.06);
+    FlowSpec f;
+    f.domain.depth = lam / 2;
+    f.domain.half_length = 4 * lam;
+    f.domain.body_panels = panels;
+    f.domain.fs_dx = lam / 20;
+    f.domain.fs_dx_near = 0.01;
+    f.domain.fs_growth = 1.15;
+    f.domain.closure_dx_max = lam / 8;
+    f.beach = {1.5 * lam, w};
+    const double core = std::max(0.504 / panels, std::sqrt(2e-6 * dt));
+    auto vort = std::make_shared<vortex::StationVortices>(1e-6, core, 1000, seed);
+    vort->setCentre({0, -0.056});  // a point inside the body, mid-draft
+    const SectionFlow flow(&body, f, visc ? vort : nullptr);
+    const auto motion = harmonicMotion(2, amp, w, T);
+    Eigen::VectorXd eta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(flow.surfaceSize())), phi = eta;
+    double v2 = 0, pw = 0, pr = 0, pp = 0, mis = 0;
+    for (int n = 0; n < cycles * per; ++n) {
+      const double t = n * dt;
+      const Kinematics k0 = motion(t), k1 = motion(t + dt);
+      auto rate = [&](double s, const Eigen::VectorXd& e, const Eigen::VectorXd& p, Eigen::VectorXd& de, Eigen::VectorXd& dp) {
+        const auto ev = flow.evaluate(t + s * dt, e, p, motion(t + s * dt).v);
+        de = ev.deta, dp = ev.dphi;
+      };
+      const Vec3d r0 = flow.evaluate(t, eta, phi, k0.v).rest;
+      Eigen::VectorXd e1, p1, e2, p2, e3, p3, e4, p4;
+      rate(0, eta, phi, e1, p1);
+      rate(0.5, eta + 0.5 * dt * e1, phi + 0.5 * dt * p1, e2, p2);
+      rate(0.5, eta + 0.5 * dt * e2, phi + 0.5 * dt * p2, e3, p3);
+      rate(1, eta + dt * e3, phi + dt * p3, e4, p4);
+      eta += dt / 6 * (e1 + 2 * e2 + 2 * e3 + e4);
+      phi += dt / 6 * (p1 + 2 * p2 + 2 * p3 + p4);
+      if ((n + 1) % 10 == 0) flow.smooth(eta, phi);
+      const Vec3d pot = 0.5 * (r0 + flow.evaluate(t + dt, eta, phi, k1.v).rest) - flow.addedMass() * (k1.v - k0.v) / dt;
+      const Vec3d rem_prev = vort->removalLoad();
+      // Without blobs the wall load is the finite difference of phi: the potential flow's load.
+      if (visc) vort->step(flow, phi, k1.v, &body, dt);
+      if (n >= per * (cycles - 1)) {
+        const double vm = motion(t + 0.5 * dt).v(2);  // the wall load is over [t, t + dt]
+        const Vec3d wall = visc ? vort->wallLoad() : pot;
+        v2 += vm * vm, pw += -wall(2) * vm, pp += -pot(2) * vm, pr += -rem_prev(2) * vm;
+        mis = vort->lastMismatch();
+      }
+    }
+    if (visc) {
+      out.b44_wall = pw / v2, out.b44_phi_t = pp / v2, out.b44_removal = pr / v2, out.power = pw / per;
+      out.core = core, out.circuit = mis, out.blobs = vort->positions().size(), out.budget = vort->budget();
+    } else {
+      out.b44_potential = pw / v2;
+    }
+  }
+  return out;
+}
+
+}  // namespace ssfsrvm::section::test
