@@ -15,6 +15,7 @@ void addRenderCommand(CLI::App& app, Runner& run);   // render_command.cpp
 void addAnalyzeCommand(CLI::App& app, Runner& run);  // analyze_command.cpp: roll-decay analysis of records
 void addIkedaCommand(CLI::App& app, Runner& run);    // ikeda_command.cpp: Ikeda's component roll damping
 void addSectionCommand(CLI::App& app, Runner& run);  // section_command.cpp: 2-D section flow
+void addRenderRunCommand(CLI::App& app, Runner& run);  // render_run_command.cpp: a run as PNG frames
 void addRunCommand(CLI::App& app, Runner& run);      // run_command.cpp: ship run (roll decay) from a case
 
 }  // namespace ssfsrvm::app

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.set_help_all_flag("--help-all", "Help for every command");
   ssfsrvm::app::Runner run;
   ssfsrvm::app::addRunCommand(app, run);
+  ssfsrvm::app::addRenderRunCommand(app, run);
   ssfsrvm::app::addReportCommand(app, run);
   ssfsrvm::app::addHydrostaticsCommand(app, run);
   ssfsrvm::app::addSliceCommand(app, run);

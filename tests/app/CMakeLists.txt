@@ -10,3 +10,11 @@ set_tests_properties(cli_commands PROPERTIES ENVIRONMENT "DISPLAY=")
 add_test(NAME run_cli
   COMMAND ${CMAKE_COMMAND} -DEXE=${SSFSRVM_EXE} -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run_cli
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+
+# `ssfsrvm render-run` hands over to the workbench's headless mode: only where that is built.
+if(TARGET ssfsrvm-workbench)
+  add_test(NAME cli_render_run
+    COMMAND ${CMAKE_COMMAND} -DEXE=${SSFSRVM_EXE} -DCASE=${CMAKE_SOURCE_DIR}/assets/cases/default_roll_decay.toml
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/render_run_work -P ${CMAKE_CURRENT_SOURCE_DIR}/render_run_cli.cmake)
+  set_tests_properties(cli_render_run PROPERTIES ENVIRONMENT "DISPLAY=" LABELS gui)
+endif()
