@@ -15,9 +15,9 @@ int main(int argc, char** argv) {
   const unsigned long seed = argc > 4 ? std::strtoul(argv[4], nullptr, 10) : 1;
   const double amp = argc > 5 ? std::atof(argv[5]) : 0.23;
   const auto r = ssfsrvm::section::test::viscousRoll(panels, per, cycles, seed, amp);
-  fmt::print("panels {} per {} cycles {} seed {} amp {} core {:.4f}: B44 wall {:.4f}, potential {:.4f}, -rho phi_t with "
+  fmt::print("panels {} per {} cycles {} seed {} amp {} core {:.4f}: A44 wall {:.5f}, potential {:.5f}; B44 wall {:.4f}, potential {:.4f}, -rho phi_t with "
              "blobs {:.4f}, removal part of wall {:.4f}, power {:.4g} W/m; blobs {}, total {:.4g}, removed {:.4g}, "
              "created |G| {:.4g}, circuit {:.4g}\n",
-             panels, per, cycles, seed, amp, r.core, r.b44_wall, r.b44_potential, r.b44_phi_t, r.b44_removal, r.power,
+             panels, per, cycles, seed, amp, r.core, r.a44_wall, r.a44_potential, r.b44_wall, r.b44_potential, r.b44_phi_t, r.b44_removal, r.power,
              r.blobs, r.budget.total, r.budget.removed, r.budget.created_abs, r.circuit);
 }

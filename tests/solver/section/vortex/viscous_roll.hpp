@@ -12,7 +12,7 @@
 namespace ssfsrvm::section::test {
 
 struct ViscousRoll {
-  double b44_wall = 0, b44_phi_t = 0, b44_removal = 0, b44_potential = 0, core = 0, circuit = 0;
+  double a44_wall = 0, a44_potential = 0, b44_wall = 0, b44_phi_t = 0, b44_removal = 0, b44_potential = 0, core = 0, circuit = 0;
   double power = 0;  // mean power the body puts into the fluid over the analysed cycle, W/m
   std::size_t blobs = 0;
   vortex::StationVortexBudget budget;
@@ -39,7 +39,7 @@ inline ViscousRoll viscousRoll(int panels, int per, int cycles, std::uint64_t se
     const SectionFlow flow(&body, f, visc ? vort : nullptr);
     const auto motion = harmonicMotion(2, amp, w, T);
     Eigen::VectorXd eta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(flow.surfaceSize())), phi = eta;
-    double v2 = 0, pw = 0, pr = 0, pp = 0, mis = 0;
+    double v2 = 0, pw = 0, pr = 0, pp = 0, mis = 0, a2 = 0, aw = 0;
     for (int n = 0; n < cycles * per; ++n) {
       const double t = n * dt;
       const Kinematics k0 = motion(t), k1 = motion(t + dt);
@@ -63,15 +63,18 @@ inline ViscousRoll viscousRoll(int panels, int per, int cycles, std::uint64_t se
       if (n >= per * (cycles - 1)) {
         const double vm = motion(t + 0.5 * dt).v(2);  // the wall load is over [t, t + dt]
         const Vec3d wall = visc ? vort->wallLoad() : pot;
-        v2 += vm * vm, pw += -wall(2) * vm, pp += -pot(2) * vm, pr += -rem_prev(2) * vm;
+        const double am = (k1.v(2) - k0.v(2)) / dt;  // added inertia: F = -A a - B v
+      a2 += am * am, aw += -wall(2) * am;
+      v2 += vm * vm, pw += -wall(2) * vm, pp += -pot(2) * vm, pr += -rem_prev(2) * vm;
         mis = vort->lastMismatch();
       }
     }
     if (visc) {
+      out.a44_wall = aw / a2;
       out.b44_wall = pw / v2, out.b44_phi_t = pp / v2, out.b44_removal = pr / v2, out.power = pw / per;
       out.core = core, out.circuit = mis, out.blobs = vort->positions().size(), out.budget = vort->budget();
     } else {
-      out.b44_potential = pw / v2;
+      out.b44_potential = pw / v2, out.a44_potential = aw / a2;
     }
   }
   return out;
