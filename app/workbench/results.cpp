@@ -52,16 +52,8 @@ IkedaEstimate estimateIkeda(const ResultsCase& c, const IkedaRequest& q) {
   std::vector<geometry::BilgeKeelSpec> keels = r.keels;
   const cases::HullReport first = cases::makeHullReport(r.loaded.mesh, r.loaded.report, {}, ho);
   const double draft = first.position.draft;
-  if (c.bilge_keel.x_start && c.bilge_keel.x_end) {  // the [bilge_keel] table, as the run lays it
-    geometry::BilgeKeelSpec k;
-    k.x_start = *c.bilge_keel.x_start;
-    k.x_end = *c.bilge_keel.x_end;
-    k.span = c.bilge_keel.span;
-    k.thickness = c.bilge_keel.thickness;
-    k.girth_fraction = c.bilge_keel.girth;
-    k.design_draft = draft;
-    keels.push_back(k);
-  }
+  if (c.bilge_keel.x_start && c.bilge_keel.x_end)  // the [bilge_keel] table, as the run lays it
+    keels.push_back(*cases::bilgeKeelSpec(c.bilge_keel, draft));
   // The particulars the run's summary uses for its decay analysis (hydrostatics of the calm pose).
   const auto& hs = first.hydrostatics;
   IkedaEstimate e;

@@ -10,6 +10,7 @@
 #include "solver/cases/runner.hpp"
 
 #define GLFW_INCLUDE_NONE
+#include "app/workbench/glfw_session.hpp"
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
@@ -30,43 +31,6 @@ namespace ssfsrvm::workbench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-void* glfwLoader(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
-
-void printGlfwError(int code, const char* description) {
-  std::fprintf(stderr, "ssfsrvm-workbench: GLFW error %d: %s\n", code, description);
-}
-
-struct Glfw {
-  bool ok = false;
-  GLFWwindow* window = nullptr;
-  Glfw() {
-    glfwSetErrorCallback(printGlfwError);
-    ok = glfwInit() == GLFW_TRUE;
-  }
-  ~Glfw() {
-    if (window != nullptr) glfwDestroyWindow(window);
-    if (ok) glfwTerminate();
-  }
-  Glfw(const Glfw&) = delete;
-  Glfw& operator=(const Glfw&) = delete;
-};
-
-struct ImGuiCtx {
-  ImGuiContext* context = nullptr;
-  bool platform = false;
-  ImGuiCtx() {
-    IMGUI_CHECKVERSION();
-    context = ImGui::CreateContext();
-    ImGui::SetCurrentContext(context);
-  }
-  ~ImGuiCtx() {
-    if (platform) ImGui_ImplGlfw_Shutdown();
-    ImGui::DestroyContext(context);
-  }
-  ImGuiCtx(const ImGuiCtx&) = delete;
-  ImGuiCtx& operator=(const ImGuiCtx&) = delete;
-};
 
 std::string numbered(const std::string& dir, const std::string& stem, int n, const char* ext) {
   char buf[64];
@@ -96,7 +60,7 @@ double percentile(std::vector<double> v, double p) {
 }
 
 int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindowOptions& o) {
-  Glfw glfw;
+  GlfwSession glfw;
   if (!glfw.ok) {
     std::fprintf(stderr, "ssfsrvm-workbench: cannot initialise GLFW (is a display available? --headless needs none)\n");
     return 1;
@@ -120,7 +84,7 @@ int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindo
     std::fprintf(stderr, "ssfsrvm-workbench: %s\n", e.what());
     return 1;
   }
-  ImGuiCtx imgui;
+  ImGuiSession imgui;
   imgui.platform = ImGui_ImplGlfw_InitForOpenGL(glfw.window, true);
   if (!imgui.platform) {
     std::fprintf(stderr, "ssfsrvm-workbench: ImGui GLFW platform backend failed\n");

@@ -11,6 +11,7 @@
 #include "render/readback.hpp"
 
 #define GLFW_INCLUDE_NONE
+#include "app/workbench/glfw_session.hpp"
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
@@ -23,49 +24,6 @@
 #include <utility>
 
 namespace ssfsrvm::workbench {
-
-namespace {
-
-void* glfwLoader(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
-
-void printGlfwError(int code, const char* description) {
-  std::fprintf(stderr, "ssfsrvm-workbench: GLFW error %d: %s\n", code, description);
-}
-
-struct GlfwSession {
-  bool ok = false;
-  GLFWwindow* window = nullptr;
-  GlfwSession() {
-    glfwSetErrorCallback(printGlfwError);
-    ok = glfwInit() == GLFW_TRUE;
-  }
-  ~GlfwSession() {
-    if (window != nullptr) glfwDestroyWindow(window);
-    if (ok) glfwTerminate();
-  }
-  GlfwSession(const GlfwSession&) = delete;
-  GlfwSession& operator=(const GlfwSession&) = delete;
-};
-
-struct ImGuiSession {
-  ImGuiContext* context = nullptr;
-  bool platform = false;
-  ImGuiSession() {
-    IMGUI_CHECKVERSION();
-    context = ImGui::CreateContext();
-    ImGui::SetCurrentContext(context);
-  }
-  ~ImGuiSession() {
-    if (platform) ImGui_ImplGlfw_Shutdown();
-    ImGui::DestroyContext(context);
-  }
-  ImGuiSession(const ImGuiSession&) = delete;
-  ImGuiSession& operator=(const ImGuiSession&) = delete;
-};
-
-
-
-}  // namespace
 
 
 int runWorkbench(render::HullFigure figure, const WorkbenchOptions& options) {

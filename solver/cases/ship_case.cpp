@@ -159,14 +159,6 @@ Resolved resolve(const ShipCase& c) {
   if (!r.condition.kg) throw InputError("condition.kg", "a run needs the height of the centre of gravity");
   if (r.condition.draft) design_draft = *r.condition.draft;
   if (c.bilge_keel.x_start || c.bilge_keel.x_end) {
-    if (!c.bilge_keel.x_start || !c.bilge_keel.x_end)
-      throw InputError("bilge_keel", "give both bilge_keel.x_start and bilge_keel.x_end");
-    geometry::BilgeKeelSpec k;
-    k.x_start = *c.bilge_keel.x_start;
-    k.x_end = *c.bilge_keel.x_end;
-    k.span = c.bilge_keel.span;
-    k.thickness = c.bilge_keel.thickness;
-    k.girth_fraction = c.bilge_keel.girth;
     if (design_draft <= 0 && r.condition.mass) {
       // The girth is measured to the waterline: take the upright draft for the mass.
       const geometry::HydrostaticModel model(r.loaded.mesh);
@@ -176,11 +168,27 @@ Resolved resolve(const ShipCase& c) {
       up.draft = b.lo.z() + 0.5 * (b.hi.z() - b.lo.z());
       design_draft = geometry::draftForVolume(model, *r.condition.mass / ci.rho, up);
     }
-    k.design_draft = design_draft;
-    r.keels.push_back(k);
+    r.keels.push_back(*bilgeKeelSpec(c.bilge_keel, design_draft));
   }
   return r;
 }
+
+}  // namespace
+
+std::optional<geometry::BilgeKeelSpec> bilgeKeelSpec(const BilgeKeelInput& keel, double design_draft) {
+  if (!keel.x_start && !keel.x_end) return std::nullopt;
+  if (!keel.x_start || !keel.x_end) throw InputError("bilge_keel", "give both bilge_keel.x_start and bilge_keel.x_end");
+  geometry::BilgeKeelSpec k;
+  k.x_start = *keel.x_start;
+  k.x_end = *keel.x_end;
+  k.span = keel.span;
+  k.thickness = keel.thickness;
+  k.girth_fraction = keel.girth;
+  k.design_draft = design_draft;
+  return k;
+}
+
+namespace {
 
 std::string duration(double s) {
   if (!(s >= 0) || !std::isfinite(s)) return "?";

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "solver/cases/hull_input.hpp"
+#include "solver/geometry/bilge_keel.hpp"
 #include "solver/cases/params.hpp"
 #include "solver/cases/run_snapshot.hpp"
 #include "solver/cases/runner.hpp"
@@ -71,6 +72,10 @@ void recordParameters(const ParamTable& table, ShipCase& c);
 // The path of the hull mesh: absolute, relative to the working directory when it exists there,
 // else relative to the data directory.
 std::filesystem::path resolveHullPath(const ShipCase& c);
+
+// The keel pair of the [bilge_keel] table, its girth measured at design_draft; nothing when the
+// table gives no keel; InputError when only one end is given.
+std::optional<geometry::BilgeKeelSpec> bilgeKeelSpec(const BilgeKeelInput& keel, double design_draft);
 
 // The run: out_dir empty writes nothing; otherwise out_dir/traces.csv (flushed every line) and
 // out_dir/summary.json (at the end, or when the run is destroyed before it: status "stopped").
