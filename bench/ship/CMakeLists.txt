@@ -1,0 +1,4 @@
+find_package(OpenMP REQUIRED)
+add_executable(bench_stations bench_stations.cpp)
+target_link_libraries(bench_stations PRIVATE ssfsrvm_solver OpenMP::OpenMP_CXX ssfsrvm_warnings)
+target_compile_definitions(bench_stations PRIVATE SSFSRVM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
