@@ -1,5 +1,6 @@
 #include "render/contour.hpp"
 
+#include "render/detail/plot_style.hpp"
 #include "render/detail/section_plot.hpp"
 
 #include <algorithm>
@@ -10,8 +11,7 @@ namespace ssfsrvm::render {
 
 namespace {
 
-ImU32 toU32(const Rgba& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a)); }
-ImFont* regularFont(const UiFonts& f) { return f.regular != nullptr ? f.regular : ImGui::GetFont(); }
+using namespace detail;  // the shared palette and fonts (plot_style.hpp)
 
 struct Vtx {
   float x, y, v;

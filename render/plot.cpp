@@ -1,5 +1,6 @@
 #include "render/plot.hpp"
 
+#include "render/detail/plot_style.hpp"
 #include "render/detail/section_plot.hpp"
 
 #include <algorithm>
@@ -11,41 +12,11 @@ namespace ssfsrvm::render {
 
 namespace {
 
-const ImU32 kCardBg = IM_COL32(255, 255, 255, 255);
-const ImU32 kCardBorder = IM_COL32(196, 203, 212, 255);
+using namespace detail;  // the shared palette and ticks (plot_style.hpp)
+
 const ImU32 kPlotBg = IM_COL32(252, 253, 255, 255);
-const ImU32 kPlotBorder = IM_COL32(120, 128, 140, 255);
-const ImU32 kGrid = IM_COL32(226, 230, 236, 255);
 const ImU32 kZero = IM_COL32(170, 176, 186, 255);
-const ImU32 kText = IM_COL32(30, 34, 40, 255);
-const ImU32 kTextDim = IM_COL32(96, 104, 116, 255);
 const ImU32 kCursor = IM_COL32(90, 96, 110, 200);
-
-ImU32 toU32(const Rgba& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a)); }
-
-ImFont* regularFont(const UiFonts& f) { return f.regular != nullptr ? f.regular : ImGui::GetFont(); }
-ImFont* boldFont(const UiFonts& f) { return f.bold != nullptr ? f.bold : regularFont(f); }
-
-int decimalsFor(double step) { return std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9))); }
-
-std::string formatTick(double v, double step) {
-  if (std::abs(v) < step * 1e-6) v = 0.0;
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", std::min(6, decimalsFor(step)), v);
-  return buf;
-}
-
-std::vector<double> ticks(double lo, double hi, double step) {
-  std::vector<double> t;
-  if (!(step > 0) || !(hi >= lo)) return t;
-  const double first = std::ceil(lo / step - 1e-9);
-  for (int i = 0; i < 200; ++i) {
-    const double v = (first + i) * step;
-    if (v > hi + step * 1e-9) break;
-    t.push_back(v);
-  }
-  return t;
-}
 
 ImVec2 textSize(ImFont* f, float size, const std::string& t) { return f->CalcTextSizeA(size, 1e9f, 0.f, t.c_str()); }
 

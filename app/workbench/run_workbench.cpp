@@ -60,40 +60,17 @@ double percentile(std::vector<double> v, double p) {
 }
 
 int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindowOptions& o) {
-  GlfwSession glfw;
-  if (!glfw.ok) {
-    std::fprintf(stderr, "ssfsrvm-workbench: cannot initialise GLFW (is a display available? --headless needs none)\n");
-    return 1;
-  }
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_DEPTH_BITS, 24);
-  glfw.window = glfwCreateWindow(o.width, o.height, "SSFSRVM workbench", nullptr, nullptr);
-  if (glfw.window == nullptr) {
-    std::fprintf(stderr, "ssfsrvm-workbench: cannot create a window with an OpenGL 3.3 core context\n");
-    return 1;
-  }
-  glfwMakeContextCurrent(glfw.window);
   const bool timed = o.frames > 0 || o.bench_frames > 0;
-  glfwSwapInterval(o.vsync && !timed ? 1 : 0);
-  render::GlApi gl;
-  try {
-    gl.loadOrThrow(&glfwLoader);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ssfsrvm-workbench: %s\n", e.what());
+  WindowSession win;
+  std::string error;
+  if (!win.open(o.width, o.height, "SSFSRVM workbench", o.vsync && !timed, error)) {
+    std::fprintf(stderr, "ssfsrvm-workbench: %s\n", error.c_str());
     return 1;
   }
-  ImGuiSession imgui;
-  imgui.platform = ImGui_ImplGlfw_InitForOpenGL(glfw.window, true);
-  if (!imgui.platform) {
-    std::fprintf(stderr, "ssfsrvm-workbench: ImGui GLFW platform backend failed\n");
-    return 1;
-  }
-  float xs = 1.f, ys = 1.f;
-  glfwGetWindowContentScale(glfw.window, &xs, &ys);
+  GlfwSession& glfw = win.glfw;
+  render::GlApi& gl = win.gl;
   render::UiSetupOptions uiOpt;
-  uiOpt.scale = o.ui_scale > 0.f ? o.ui_scale : std::clamp(std::max(xs, ys), 1.f, 3.f);
+  uiOpt.scale = o.ui_scale > 0.f ? o.ui_scale : win.content_scale;
   const render::UiFonts fonts = render::setupImGuiFontsAndStyle(uiOpt);
 
   int status = 0;

@@ -27,42 +27,16 @@ namespace ssfsrvm::workbench {
 
 
 int runWorkbench(render::HullFigure figure, const WorkbenchOptions& options) {
-  GlfwSession glfw;
-  if (!glfw.ok) {
-    std::fprintf(stderr, "ssfsrvm-workbench: cannot initialise GLFW (is a display available?)\n");
+  WindowSession win;
+  std::string error;
+  if (!win.open(options.width, options.height, options.window_title.c_str(), options.vsync && options.frames == 0, error)) {
+    std::fprintf(stderr, "ssfsrvm-workbench: %s\n", error.c_str());
     return 1;
   }
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_DEPTH_BITS, 24);
-  glfw.window = glfwCreateWindow(options.width, options.height, options.window_title.c_str(), nullptr, nullptr);
-  if (glfw.window == nullptr) {
-    std::fprintf(stderr, "ssfsrvm-workbench: cannot create a window with an OpenGL 3.3 core context\n");
-    return 1;
-  }
-  glfwMakeContextCurrent(glfw.window);
-  glfwSwapInterval(options.vsync && options.frames == 0 ? 1 : 0);
-
-  render::GlApi gl;
-  try {
-    gl.loadOrThrow(&glfwLoader);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ssfsrvm-workbench: %s\n", e.what());
-    return 1;
-  }
-
-  ImGuiSession imgui;
-  imgui.platform = ImGui_ImplGlfw_InitForOpenGL(glfw.window, true);
-  if (!imgui.platform) {
-    std::fprintf(stderr, "ssfsrvm-workbench: ImGui GLFW platform backend failed\n");
-    return 1;
-  }
-  float xscale = 1.f;
-  float yscale = 1.f;
-  glfwGetWindowContentScale(glfw.window, &xscale, &yscale);
+  GlfwSession& glfw = win.glfw;
+  render::GlApi& gl = win.gl;
   render::UiSetupOptions ui;
-  ui.scale = std::clamp(std::max(xscale, yscale), 1.f, 3.f);
+  ui.scale = win.content_scale;
   const render::UiFonts fonts = render::setupImGuiFontsAndStyle(ui);
 
   int status = 0;

@@ -1,5 +1,7 @@
 #include "render/detail/section_plot.hpp"
 
+#include "render/detail/plot_style.hpp"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -12,34 +14,9 @@ namespace ssfsrvm::render::detail {
 
 namespace {
 
-ImU32 toU32(const Rgba& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a)); }
-
-const ImU32 kCardBg = IM_COL32(255, 255, 255, 255);
-const ImU32 kCardBorder = IM_COL32(196, 203, 212, 255);
-const ImU32 kPlotBorder = IM_COL32(120, 128, 140, 255);
-const ImU32 kGrid = IM_COL32(226, 230, 236, 255);
 const ImU32 kCentreLine = IM_COL32(150, 156, 166, 255);
-const ImU32 kText = IM_COL32(30, 34, 40, 255);
-const ImU32 kTextDim = IM_COL32(96, 104, 116, 255);
 const ImU32 kWater = IM_COL32(64, 140, 230, 34);
 const ImU32 kWaterline = IM_COL32(24, 96, 214, 255);
-
-int decimalsFor(double step) {
-  return std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
-}
-
-std::string formatTick(double v, double step) {
-  if (std::abs(v) < step * 1e-6) v = 0.0;
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", decimalsFor(step), v);
-  return buf;
-}
-
-std::vector<double> ticks(double lo, double hi, double step) {
-  std::vector<double> t;
-  for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9; v += step) t.push_back(v);
-  return t;
-}
 
 void dashedHLine(ImDrawList* dl, float x0, float x1, float y, ImU32 col, float dash, float gap, float thickness) {
   for (float x = x0; x < x1; x += dash + gap) dl->AddLine(ImVec2(x, y), ImVec2(std::min(x + dash, x1), y), col, thickness);
