@@ -78,21 +78,7 @@ SectionFlow::Evaluation SectionFlow::evaluate(double t, const Eigen::VectorXd& e
                                               const Vec3d& vel) const {
   const Domain& d = domain();
   const std::size_t n = d.size(), m = surf_.size();
-  std::vector<double> pk(n, 0.0), sk(n, 0.0);
-  for (std::size_t i = 0; i < m; ++i) pk[surf_[i]] = phi(static_cast<Eigen::Index>(i));
-  for (int b : d.body) sk[b] = rigidStreamFunction(d.z[b], spec_.ref, vel);
-  if (body_psi_.size() == n)
-    for (int b : d.body) sk[b] += body_psi_[b];
-  if (field_ && field_->active()) {
-    // Subtract the external field from the boundary data (external_field.hpp).
-    std::vector<cplx> f;
-    field_->potential(d.z, f);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (slot_[i] >= 0) pk[i] -= f[i].real();
-      sk[i] -= f[i].imag();
-    }
-  }
-  const auto f = solver_->solve(pk, sk);
+  const auto f = solveBoundary(phi, vel);  // the field subtracted from the boundary data (external_field.hpp)
   Evaluation ev;
   ev.deta.resize(static_cast<Eigen::Index>(m));
   ev.dphi.resize(static_cast<Eigen::Index>(m));
@@ -118,8 +104,7 @@ SectionFlow::Evaluation SectionFlow::evaluate(double t, const Eigen::VectorXd& e
   }
   if (body_) {
     // phi_t0: phi_t on the surface from the dynamic condition, no body acceleration (psi_t = 0).
-    std::fill(pk.begin(), pk.end(), 0.0);
-    std::fill(sk.begin(), sk.end(), 0.0);
+    std::vector<double> pk(n, 0.0), sk(n, 0.0);
     for (std::size_t i = 0; i < m; ++i) pk[surf_[i]] = ev.dphi(static_cast<Eigen::Index>(i));
     std::vector<cplx> fx;
     if (field_ && field_->active()) {
