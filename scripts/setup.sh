@@ -12,6 +12,8 @@ packages=(
   libimgui-dev libglfw3-dev libosmesa6-dev libstb-dev fonts-dejavu-core
   libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev libtbb-dev
   libgtest-dev libbenchmark-dev
+  libopenmpi-dev openmpi-bin
+  ffmpeg
   xvfb xauth
 )
 

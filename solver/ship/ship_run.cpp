@@ -192,12 +192,14 @@ void ShipDriver::syncPlanes() {
     (void)change;
   }
   for (auto& s : stations_) {
-    if (!track_ && s.model) continue;  // zero speed: the planes and their sections stay
+    if (!track_ && (s.model || !s.section.empty())) continue;  // zero speed: the planes and their sections stay
     std::vector<Contour> sec = cutAt(s.x, s.id);
-    const bool changed = !s.model || !sameSections(sec, s.section);
-    if (!s.model) s.model = factory_(s.id);
+    const bool mine = !spec_.share || spec_.share->owns(s.id);
+    const bool changed = s.section.empty() != sec.empty() || !sameSections(sec, s.section) || (mine && !s.model);
+    if (mine && !s.model) s.model = factory_(s.id);
     if (changed) {
       s.section = std::move(sec);
+      if (!s.model) continue;
       try {
         s.model->setSection(s.section, ref);
       } catch (const InputError& e) {
@@ -214,7 +216,14 @@ void ShipDriver::evaluate(const Eigen::Vector4d& q, const Eigen::Vector4d& v) {
 #pragma omp parallel for schedule(dynamic, 1)
   for (long i = 0; i < n; ++i) {
     auto& s = stations_[static_cast<std::size_t>(i)];
-    s.loads = s.model->loads(t_, kinematicsAt(q, v, s.x));
+    s.loads = s.model ? s.model->loads(t_, kinematicsAt(q, v, s.x)) : section::SectionLoads{};
+  }
+  if (spec_.share) {
+    std::vector<long> ids;
+    std::vector<section::SectionLoads> all;
+    for (const auto& s : stations_) ids.push_back(s.id), all.push_back(s.loads);
+    spec_.share->exchange(ids, all);
+    for (std::size_t i = 0; i < stations_.size(); ++i) stations_[i].loads = all[i];
   }
   std::vector<StationLoads> sl;
   sl.reserve(stations_.size());
@@ -262,6 +271,7 @@ void ShipDriver::step() {
 #pragma omp parallel for schedule(dynamic, 1)
   for (long i = 0; i < n; ++i) {
     auto& s = stations_[static_cast<std::size_t>(i)];
+    if (!s.model) continue;
     section::StepMotion m;
     m.start = kinematicsAt(q0, v0, s.x);
     m.end = kinematicsAt(q1, vp, s.x);
@@ -280,6 +290,7 @@ void ShipDriver::step() {
 std::vector<section::StationView> ShipDriver::views() const {
   std::vector<section::StationView> out;
   for (auto it = stations_.rbegin(); it != stations_.rend(); ++it) {  // fore to aft
+    if (!it->model) continue;
     section::StationView v = it->model->view();
     v.id = it->id;
     v.x = it->x;

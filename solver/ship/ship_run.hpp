@@ -41,6 +41,7 @@
 #include "solver/section/station_model.hpp"
 #include "solver/ship/equation_of_motion.hpp"
 #include "solver/ship/planes.hpp"
+#include "solver/ship/station_share.hpp"
 
 namespace ssfsrvm::ship {
 
@@ -75,6 +76,9 @@ struct DriverSpec {
   bool piercing_only = false;
   Eigen::Vector4d initial_position = Eigen::Vector4d::Zero();  // from the calm pose
   Eigen::Vector4d initial_velocity = Eigen::Vector4d::Zero();
+  // Null: this process steps every plane. Otherwise only the planes it owns have a model here
+  // (ActiveStation::model is null for the others) and their loads come through exchange().
+  std::shared_ptr<StationShare> share;
 };
 
 struct ActiveStation {
@@ -82,7 +86,7 @@ struct ActiveStation {
   double x = 0;      // m, translating frame (lever L_i)
   double width = 0;  // m, Delta L
   std::vector<geometry::Contour> section;  // calm-pose cut (plane coordinates)
-  std::unique_ptr<section::StationModel> model;
+  std::unique_ptr<section::StationModel> model;  // null where another process owns the plane
   section::SectionLoads loads;  // at the present time
 };
 
@@ -103,6 +107,7 @@ public:
   const ShipModel& model() const { return model_; }
   const DriverSpec& spec() const { return spec_; }
   double hullLengthX() const { return hull_hi_ - hull_lo_; }
+  // Views of the planes this process owns, fore to aft.
   std::vector<section::StationView> views() const;
   // Plane ids where submerged loops or extra wetted parts were dropped (piercing_only).
   const std::vector<long>& droppedLoops() const { return dropped_; }
