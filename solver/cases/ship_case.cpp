@@ -198,7 +198,8 @@ std::string duration(double s) {
 
 class ShipRun : public Simulation<RunSnapshot> {
 public:
-  ShipRun(const ShipCase& c, const std::filesystem::path& out) : case_(c), out_(out) {
+  ShipRun(const ShipCase& c, const std::filesystem::path& out, RunPlacement placement)
+      : case_(c), out_(out), placement_(std::move(placement)) {
     start_ = std::chrono::steady_clock::now();
     if (case_.parameters.empty()) {  // called without a table: list the values with their declared defaults
       ShipCase copy = c;
@@ -245,6 +246,7 @@ public:
     ds.dt = case_.dt;
     ds.gravity = case_.g;
     ds.free = {case_.free_sway, case_.free_heave, case_.free_roll, case_.free_pitch};
+    ds.share = placement_.share;
     ds.piercing_only = case_.station_model == "flow";  // the section flow has one body piercing the surface
     if (case_.equilibrate) {
       const Eigen::Vector2d eq = ship::stripEquilibrium(m, ds, ci().rho);
@@ -259,8 +261,8 @@ public:
     driver_ = std::make_unique<ship::ShipDriver>(std::move(m), ds, factory());
     steps_total_ = static_cast<long>(std::ceil(case_.t_end / case_.dt - 1e-9));
 
-    if (!out_.empty()) {
-      std::filesystem::create_directories(out_);
+    if (!out_.empty()) std::filesystem::create_directories(out_);
+    if (!out_.empty() && placement_.writes_traces) {
       csv_.open(out_ / "traces.csv");
       if (!csv_) throw InputError((out_ / "traces.csv").string(), "cannot write");
       csv_ << "t,sway,heave,roll,pitch,sway_rate,heave_rate,roll_rate,pitch_rate,F_sway,F_heave,M_roll,M_pitch,roll_deg\n";
@@ -391,8 +393,7 @@ private:
     for (double tv : case_.vorticity_times) due |= tv <= t + 1e-9 && tv > t - dt + 1e-9;
     if (!due) return;
     const double beam = report_.hydrostatics.waterline_beam, draft = report_.position.draft;
-    const auto views = driver_->views();
-    if (views.empty()) return;
+    const auto views = driver_->views();  // the planes this process owns
     // chi/L from the bow: x of the bow in the translating frame is the largest active-plane x with a section.
     double x_bow = -INFINITY, x_stern = INFINITY;
     for (const auto& s : driver_->stations())
@@ -400,9 +401,13 @@ private:
     const double length = x_bow - x_stern;
     for (double f : case_.vorticity_stations) {
       const double x = x_bow - f * length;
+      const ship::ActiveStation* nearest = nullptr;  // over all planes: the choice must not depend on the owner
+      for (const auto& s : driver_->stations())
+        if (!s.section.empty() && (!nearest || std::abs(s.x - x) < std::abs(nearest->x - x))) nearest = &s;
       const section::StationView* best = nullptr;
       for (const auto& v : views)
-        if (!best || std::abs(v.x - x) < std::abs(best->x - x)) best = &v;
+        if (nearest && v.id == nearest->id) best = &v;
+      if (!best) continue;  // another process owns it and writes it
       const int ny = case_.vorticity_cells, nz = std::max(10, static_cast<int>(ny * 2.0 * draft / (2 * beam)));
       const section::VorticityGrid g = section::vorticityOnGrid(*best, -beam, beam, -1.5 * draft, 0.5 * draft, ny, nz);
       const auto file = out_ / fmt::format("vorticity_{}_{:06d}.vti", best->id, driver_->steps());
@@ -423,7 +428,7 @@ private:
 
   void writeSummary(const std::string& status) {
     summary_written_ = true;
-    if (out_.empty()) return;
+    if (out_.empty() || !placement_.writes_traces) return;
     using nlohmann::json;
     const auto& h = report_.hydrostatics;
     json j;
@@ -481,6 +486,7 @@ private:
 
   ShipCase case_;
   std::filesystem::path out_;
+  RunPlacement placement_;
   std::chrono::steady_clock::time_point start_;
   HullReport report_;
   std::string hull_path_, error_;
@@ -497,8 +503,9 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Simulation<RunSnapshot>> makeShipRun(const ShipCase& c, const std::filesystem::path& out_dir) {
-  return std::make_unique<ShipRun>(c, out_dir);
+std::unique_ptr<Simulation<RunSnapshot>> makeShipRun(const ShipCase& c, const std::filesystem::path& out_dir,
+                                                     RunPlacement placement) {
+  return std::make_unique<ShipRun>(c, out_dir, std::move(placement));
 }
 
 }  // namespace ssfsrvm::cases

@@ -16,6 +16,7 @@
 #include "solver/cases/params.hpp"
 #include "solver/cases/run_snapshot.hpp"
 #include "solver/cases/runner.hpp"
+#include "solver/ship/station_share.hpp"
 
 namespace ssfsrvm::cases {
 
@@ -80,6 +81,14 @@ std::optional<geometry::BilgeKeelSpec> bilgeKeelSpec(const BilgeKeelInput& keel,
 // The run: out_dir empty writes nothing; otherwise out_dir/traces.csv (flushed every line) and
 // out_dir/summary.json (at the end, or when the run is destroyed before it: status "stopped").
 // Throws InputError for a case that cannot run.
-std::unique_ptr<Simulation<RunSnapshot>> makeShipRun(const ShipCase& c, const std::filesystem::path& out_dir);
+// Where a run executes when its stations are spread over processes (MPI, ship/station_share.hpp):
+// every process runs the same case; only the one with `writes_traces` writes traces.csv and
+// summary.json, and each writes the vorticity files of the planes it owns.
+struct RunPlacement {
+  std::shared_ptr<ship::StationShare> share;  // null: this process steps every plane
+  bool writes_traces = true;
+};
+std::unique_ptr<Simulation<RunSnapshot>> makeShipRun(const ShipCase& c, const std::filesystem::path& out_dir,
+                                                     RunPlacement placement = {});
 
 }  // namespace ssfsrvm::cases
