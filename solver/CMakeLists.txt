@@ -22,7 +22,7 @@ target_link_libraries(ssfsrvm_solver
   PRIVATE assimp::assimp ZLIB::ZLIB tomlplusplus::tomlplusplus ssfsrvm_warnings)
 
 # Layers that keep their own source lists (each adds to ssfsrvm_solver with target_sources).
-foreach(layer section fast ship analysis)
+foreach(layer section fast ship analysis parallel)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

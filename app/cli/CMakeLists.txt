@@ -15,6 +15,7 @@ add_executable(ssfsrvm
   analyze_command.cpp
   ikeda_command.cpp
   run_command.cpp
+  placement.cpp
   render_run_command.cpp
 )
 target_link_libraries(ssfsrvm PRIVATE ssfsrvm_app_common ssfsrvm_render_offscreen ssfsrvm_warnings)

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/placement.hpp"
 #include "solver/cases/runner.hpp"
 #include "solver/cases/ship_case.hpp"
 #include "solver/common/error.hpp"
@@ -56,7 +57,9 @@ void addRunCommand(CLI::App& app, Runner& run) {
     }
     if (o.out.empty()) throw InputError("--out", "give the output directory");
     cases::recordParameters(o.table, o.ship);
-    auto sim = cases::makeShipRun(o.ship, o.out);  // InputErrors surface here, before the worker starts
+    const cases::RunPlacement placement = runPlacement();
+    const bool lead = placement.writes_traces;  // the process that reports (rank 0 under MPI)
+    auto sim = cases::makeShipRun(o.ship, o.out, placement);  // InputErrors surface here, before the worker starts
     std::signal(SIGTERM, onSignal);
     std::signal(SIGINT, onSignal);
     const bool tty = isatty(2) != 0;
@@ -77,12 +80,12 @@ void addRunCommand(CLI::App& app, Runner& run) {
           break;
         }
         const auto now = std::chrono::steady_clock::now();
-        if (!o.quiet && (done || now - last > std::chrono::seconds(tty ? 1 : 10))) {
+        if (lead && !o.quiet && (done || now - last > std::chrono::seconds(tty ? 1 : 10))) {
           last = now;
           if (auto s = runner.latest()) std::cerr << s->status << (tty ? "\r" : "\n") << std::flush;
         }
         if (done) {
-          if (tty && !o.quiet) std::cerr << "\n";
+          if (lead && tty && !o.quiet) std::cerr << "\n";
           if (state == cases::RunState::Failed) {
             std::cerr << "ssfsrvm: the run failed: " << runner.error() << "\n";
             code = 1;
@@ -91,7 +94,7 @@ void addRunCommand(CLI::App& app, Runner& run) {
         }
       }
     }  // the runner and the run go here: the summary is written
-    std::cout << fmt::format("wrote {0}/traces.csv and {0}/summary.json\n", o.out);
+    if (lead) std::cout << fmt::format("wrote {0}/traces.csv and {0}/summary.json\n", o.out);
     return code;
   };
 }
