@@ -16,6 +16,12 @@ add_executable(ssfsrvm
   ikeda_command.cpp
   run_command.cpp
   placement.cpp
+  sweep_command.cpp
   render_run_command.cpp
 )
 target_link_libraries(ssfsrvm PRIVATE ssfsrvm_app_common ssfsrvm_render_offscreen ssfsrvm_warnings)
+# MPI build (SSFSRVM_MPI=ON): stations and sweep variants over ranks (placement.cpp, main.cpp's MPI
+# start-up through ProcessSession). The library brings the compile definition SSFSRVM_WITH_MPI.
+if(TARGET ssfsrvm_parallel)
+  target_link_libraries(ssfsrvm PRIVATE ssfsrvm_parallel)
+endif()

@@ -17,5 +17,6 @@ void addIkedaCommand(CLI::App& app, Runner& run);    // ikeda_command.cpp: Ikeda
 void addSectionCommand(CLI::App& app, Runner& run);  // section_command.cpp: 2-D section flow
 void addRenderRunCommand(CLI::App& app, Runner& run);  // render_run_command.cpp: a run as PNG frames
 void addRunCommand(CLI::App& app, Runner& run);      // run_command.cpp: ship run (roll decay) from a case
+void addSweepCommand(CLI::App& app, Runner& run);    // sweep_command.cpp: ship runs over a parameter product
 
 }  // namespace ssfsrvm::app

@@ -1,12 +1,30 @@
 // ssfsrvm: the command-line front of the SSFSRVM workbench.
-// Exit codes: 0 success, 2 bad input (one line on stderr saying what and where), 1 internal error.
+// Exit codes: 0 success, 2 bad input (one line on stderr saying what and where), 1 internal error,
+// 3 a numerical fault that stopped a run (`run`: NaN/Inf, runaway blob count, ill-conditioned
+// boundary system; the traces and a checkpoint of the last good step are kept), 128 + N stopped by
+// signal N (`run`: SIGTERM, SIGINT; a checkpoint is written).
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/placement.hpp"
 #include "solver/common/error.hpp"
 
+namespace {
+
+// One line on stderr; under MPI the other ranks say which they are (each prints its own error).
+std::ostream& err() {
+  const int rank = ssfsrvm::app::processRank();
+  if (rank > 0) std::cerr << "[rank " << rank << "] ";
+  return std::cerr;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  // MPI (only in a build with SSFSRVM_MPI and only when started by mpirun / srun); before parsing, as
+  // MPI_Init may take its own arguments out of argv.
+  ssfsrvm::app::ProcessSession session(argc, argv);
   CLI::App app{"SSFSRVM workbench: ship roll and manoeuvring by the slender-ship free-surface random vortex "
                "method.\nUnits SI; hull frame x forward, y port, z up, baseline z = 0."};
   app.require_subcommand(1);
@@ -22,26 +40,34 @@ int main(int argc, char** argv) {
   ssfsrvm::app::addSectionCommand(app, run);
   ssfsrvm::app::addAnalyzeCommand(app, run);
   ssfsrvm::app::addIkedaCommand(app, run);
+  ssfsrvm::app::addSweepCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "ssfsrvm: " << e.what() << " (see --help)\n";
+  } catch (const CLI::ParseError& e) {  // parsing is the same on every rank: each ends by itself
+    err() << "ssfsrvm: " << e.what() << " (see --help)\n";
     return 2;
   } catch (const ssfsrvm::InputError& e) {  // a flag or case file rejected while parsing
-    std::cerr << "ssfsrvm: " << e.what() << "\n";
+    err() << "ssfsrvm: " << e.what() << "\n";
     return 2;
   }
+  // From here an error may hit one rank only while the others wait for it in a collective: with
+  // several ranks it ends them all (MPI_Abort, mpirun's exit code is then the code below). So does
+  // a failed or stopped run: a rank that stops early leaves the others waiting for its loads.
   try {
-    return run ? run() : 2;
+    const int code = run ? run() : 2;
+    if (code != 0) ssfsrvm::app::abortOthers(code);
+    return code;
   } catch (const ssfsrvm::InputError& e) {
-    std::cerr << "ssfsrvm: " << e.what() << "\n";
+    err() << "ssfsrvm: " << e.what() << "\n";
+    ssfsrvm::app::abortOthers(2);
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "ssfsrvm: internal error: " << e.what() << "\n";
+    err() << "ssfsrvm: internal error: " << e.what() << "\n";
+    ssfsrvm::app::abortOthers(1);
     return 1;
   }
 }
