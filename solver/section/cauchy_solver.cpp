@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <stdexcept>
 
+#include "solver/common/error.hpp"
+
 namespace ssfsrvm::section {
 
 namespace {
@@ -101,6 +103,14 @@ CauchySolver::CauchySolver(const Domain& domain) : d_(domain) {
     }
   }
   lu_.compute(A);
+  // An ill-conditioned system (nodes that coincide, a sliver of a section, a NaN node) would give
+  // boundary values that are round-off: refuse it. rcond is LAPACK's L1 estimate, O(m^2).
+  rcond_ = lu_.rcond();
+  if (!(rcond_ > kMinRcond))
+    throw NumericalFault(
+        fmt::format("ill-conditioned boundary system: reciprocal condition number {:.3g} (below {:.0e}) for {} unknowns",
+                    rcond_, kMinRcond, m),
+        "check the section (coincident or crossing contour points, a sliver) or change numerics.body_panels");
 }
 
 std::vector<cplx> CauchySolver::solve(const std::vector<double>& phi_known, const std::vector<double>& psi_known) const {

@@ -34,6 +34,10 @@ public:
 
   const Domain& domain() const { return d_; }
   int unknowns() const { return static_cast<int>(lu_.rows()); }
+  // Reciprocal condition number (L1 estimate) of the factorised matrix. The constructor throws
+  // NumericalFault (common/error.hpp) when it is below kMinRcond: the solution would be round-off.
+  double reciprocalCondition() const { return rcond_; }
+  static constexpr double kMinRcond = 1e-12;
 
 private:
   Domain d_;
@@ -41,6 +45,7 @@ private:
   int col_c_ = -1;                      // the wall constant, -1 without walls
   Eigen::MatrixXd b_phi_, b_psi_;       // coefficients of the known values in each equation
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  double rcond_ = 0;
 };
 
 }  // namespace ssfsrvm::section

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <stdexcept>
 
+#include "solver/common/checkpoint.hpp"
 #include "solver/common/error.hpp"
 #include "solver/section/vortex/station_vortices.hpp"
 
@@ -34,6 +36,48 @@ double signedDistance(const Contour& loop, cplx p) {
   return inside ? -best : best;
 }
 
+// Stability limit of the explicit free-surface step. Linear surface: eta_t = phi_z, phi_t = -g eta,
+// so a surface wave of wave number k oscillates at omega = sqrt(g k). The shortest wave the surface
+// nodes carry has k_max = pi / dx (two nodes per half wave), dx the smallest node spacing, so
+// omega_max = sqrt(pi g / dx). Classical RK4 is stable on the imaginary axis for omega dt <= 2 sqrt(2):
+//   dt < 2 sqrt(2) / sqrt(pi g / dx) = 2 sqrt(2 / pi) sqrt(dx / g) = 1.60 sqrt(dx / g).
+// The discrete Cauchy operator's largest eigenvalue is somewhat above pi / dx (nodes closer near
+// the body and at the beaches' growth), so the stated limit keeps a margin: c = 1.2.
+constexpr double kStableDtFactor = 1.2;
+double stableDt(double dx, double g) { return kStableDtFactor * std::sqrt(dx / g); }
+
+void checkStableDt(double dt, double dx, double g) {
+  if (!(dt > 0) || !(dx > 0)) return;
+  const double limit = stableDt(dx, g);
+  if (dt > limit)
+    throw InputError("numerics.dt",
+                     fmt::format("dt = {:.4g} s is above the stability limit {:.4g} s of the explicit free-surface step "
+                                 "(RK4 on the shortest surface wave: dt < {} sqrt(dx / g), smallest surface node spacing "
+                                 "dx = {:.4g} m); reduce numerics.dt below {:.4g} s",
+                                 dt, limit, kStableDtFactor, dx, limit, limit));
+}
+
+double minSpacing(const SectionFlow& flow) {
+  std::vector<double> y;
+  for (std::size_t i = 0; i < flow.surfaceSize(); ++i) y.push_back(flow.surfaceY(i));
+  std::sort(y.begin(), y.end());
+  double dx = INFINITY;
+  for (std::size_t i = 1; i < y.size(); ++i)
+    if (y[i] - y[i - 1] > 1e-12) dx = std::min(dx, y[i] - y[i - 1]);  // the body gap's two ends share y? skip zeros
+  return std::isfinite(dx) ? dx : 0.0;
+}
+
+void saveOptional(CheckpointWriter& w, const std::optional<Contour>& c) {
+  w.boolean(c.has_value());
+  if (c) saveContours(w, {*c});
+}
+std::optional<Contour> restoreOptional(CheckpointReader& r) {
+  if (!r.boolean()) return std::nullopt;
+  auto v = restoreContours(r);
+  if (v.size() != 1) r.fail("a body contour list that is not one contour");
+  return v.front();
+}
+
 bool sameLoops(const std::vector<Contour>& a, const std::vector<Contour>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t k = 0; k < a.size(); ++k) {
@@ -56,6 +100,10 @@ public:
     rebuild(nullptr);
     eta_ = VectorXd::Zero(static_cast<Eigen::Index>(flow_->surfaceSize()));
     phi_ = eta_;
+    // Up front, from the spacing the surface will have at the body (forward speed: planes are born
+    // empty); checked again on the actual nodes when the first body is set.
+    const auto& d = spec_.flow.domain;
+    checkStableDt(spec_.dt, d.fs_dx_near > 0 ? std::min(d.fs_dx_near, d.fs_dx) : d.fs_dx, spec_.flow.g);
   }
 
   void setSection(const std::vector<Contour>& loops, cplx ref) override {
@@ -120,6 +168,10 @@ public:
       vortices_->setCentre(c / static_cast<double>(std::max(cnt, 1)));
     }
     rebuild(body_ ? &*body_ : nullptr);
+    if (body_ && !dt_checked_) {
+      checkStableDt(spec_.dt, minSpacing(*flow_), spec_.flow.g);
+      dt_checked_ = true;
+    }
     const std::size_t m = flow_->surfaceSize();
     eta_.resize(static_cast<Eigen::Index>(m));
     phi_.resize(static_cast<Eigen::Index>(m));
@@ -192,6 +244,16 @@ public:
     eta_ += dt / 6 * (e1 + 2 * e2 + 2 * e3 + e4);
     phi_ += dt / 6 * (p1 + 2 * p2 + 2 * p3 + p4);
     (void)n;
+    if (!eta_.allFinite() || !phi_.allFinite()) {
+      Eigen::Index i = 0;
+      for (; i < eta_.size(); ++i)
+        if (!std::isfinite(eta_(i)) || !std::isfinite(phi_(i))) break;
+      const double y = i < eta_.size() ? flow_->surfaceY(static_cast<std::size_t>(i)) : 0.0;
+      throw NumericalFault(fmt::format("non-finite free surface (eta or phi) at y = {:.4g} m", y),
+                           fmt::format("reduce numerics.dt (now {:.4g} s; the free-surface step is stable below {:.4g} s "
+                                       "for the smallest surface spacing {:.4g} m) or check the section",
+                                       dt, stableDt(minSpacing(*flow_), spec_.flow.g), minSpacing(*flow_)));
+    }
     if (vortices_) {
       // The potential formula's load over the step (its rest at both ends, the added mass times the
       // mean acceleration) ...
@@ -235,6 +297,52 @@ public:
     return v;
   }
 
+  std::size_t blobCount() const override { return vortices_ ? vortices_->positions().size() : 0; }
+
+  void save(CheckpointWriter& w) const override {
+    // The vortex state (station_vortices) has no checkpoint yet; the viscous mode is refused anyway.
+    if (vortices_) throw std::logic_error("the viscous flow station cannot be checkpointed yet");
+    w.tag("flow-station");
+    w.u64(spec_.seed);
+    saveContours(w, loops_);
+    w.f64(spec_.flow.ref.real()), w.f64(spec_.flow.ref.imag());
+    saveOptional(w, body_);
+    saveOptional(w, rate_from_);
+    w.f64(rate_dt_), w.f64(section_time_), w.f64(time_);
+    w.matrix(eta_);
+    w.matrix(phi_);
+    w.matrix(x_);
+    w.i64(steps_);
+    w.matrix(viscous_);
+    w.matrix(last_acc_);
+    w.boolean(dt_checked_);
+    w.doubles(flow_->bodyStreamFunction());
+  }
+
+  void restore(CheckpointReader& r) override {
+    r.expect("flow-station");
+    if (r.u64() != spec_.seed) r.fail("a flow station of another seed");
+    loops_ = restoreContours(r);
+    const double re = r.f64();
+    spec_.flow.ref = cplx(re, r.f64());
+    body_ = restoreOptional(r);
+    rate_from_ = restoreOptional(r);
+    rate_dt_ = r.f64(), section_time_ = r.f64(), time_ = r.f64();
+    r.matrix(eta_);
+    r.matrix(phi_);
+    r.matrix(x_);
+    steps_ = r.i64();
+    r.matrix(viscous_);
+    r.matrix(last_acc_);
+    dt_checked_ = r.boolean();
+    std::vector<double> psi = r.doubles();
+    // The flow is a function of the body and the spec: rebuilt, it is the same to the last bit.
+    rebuild(body_ ? &*body_ : nullptr);
+    if (static_cast<std::size_t>(eta_.size()) != flow_->surfaceSize() || phi_.size() != eta_.size())
+      r.fail(fmt::format("a free surface of {} nodes where the rebuilt station has {}", eta_.size(), flow_->surfaceSize()));
+    flow_->setBodyStreamFunction(std::move(psi));
+  }
+
 private:
   void rebuild(const Contour* body) { flow_ = std::make_unique<SectionFlow>(body, spec_.flow, vortices_); }
 
@@ -247,6 +355,7 @@ private:
   VectorXd eta_, phi_;
   Eigen::Vector3d x_ = Eigen::Vector3d::Zero();
   long steps_ = 0;
+  bool dt_checked_ = false;
   Vec3d viscous_ = Vec3d::Zero(), last_acc_ = Vec3d::Zero();
 };
 

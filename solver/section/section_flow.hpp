@@ -67,6 +67,7 @@ public:
   // An extra stream function on the body nodes (indexed by domain node, empty: none), added to the
   // rigid one in the body condition: the normal velocity of a contour that deforms (forward speed).
   void setBodyStreamFunction(std::vector<double> psi) { body_psi_ = std::move(psi); }
+  const std::vector<double>& bodyStreamFunction() const { return body_psi_; }
   // The external field the flow was built with (nullptr: none).
   const ExternalField* field() const { return field_.get(); }
 

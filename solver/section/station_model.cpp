@@ -3,8 +3,51 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+
+#include "solver/common/checkpoint.hpp"
 
 namespace ssfsrvm::section {
+
+void StationModel::save(CheckpointWriter&) const {
+  throw std::logic_error("this station model cannot be checkpointed (it does not implement StationModel::save)");
+}
+void StationModel::restore(CheckpointReader&) {
+  throw std::logic_error("this station model cannot be checkpointed (it does not implement StationModel::restore)");
+}
+
+void saveContours(CheckpointWriter& w, const std::vector<Contour>& loops) {
+  w.u64(loops.size());
+  for (const auto& c : loops) {
+    w.boolean(c.closed);
+    w.u64(c.points.size());
+    for (const auto& p : c.points) w.f64(p.x()), w.f64(p.y());
+  }
+}
+std::vector<Contour> restoreContours(CheckpointReader& r) {
+  std::vector<Contour> loops(r.count(10));
+  for (auto& c : loops) {
+    c.closed = r.boolean();
+    c.points.resize(r.count(18));
+    for (auto& p : c.points) {
+      const double y = r.f64();
+      p = geometry::Vec2(y, r.f64());
+    }
+  }
+  return loops;
+}
+void saveLoads(CheckpointWriter& w, const SectionLoads& l) {
+  w.matrix(l.added_mass);
+  w.matrix(l.rest);
+  w.matrix(l.viscous);
+}
+SectionLoads restoreLoads(CheckpointReader& r) {
+  SectionLoads l;
+  r.matrix(l.added_mass);
+  r.matrix(l.rest);
+  r.matrix(l.viscous);
+  return l;
+}
 
 Kinematics StepMotion::at(double s) const {
   // Cubic Hermite on (x, v) at both ends; a is its second derivative.

@@ -19,6 +19,11 @@
 #include "solver/section/body_motion.hpp"
 #include "solver/section/loads.hpp"
 
+namespace ssfsrvm {
+class CheckpointWriter;
+class CheckpointReader;
+}  // namespace ssfsrvm
+
 namespace ssfsrvm::section {
 
 // eq. (3): F_j = (A_4j - sum_k A_jk acc_k), per unit length, about the section's reference point.
@@ -59,7 +64,22 @@ public:
   virtual SectionLoads loads(double t, const Kinematics& k) = 0;
   virtual void advance(double t, double dt, const StepMotion& m) = 0;
   virtual StationView view() const = 0;
+  // Vortex blobs held now (the driver's runaway check, numerics.max_blobs); the default counts view().
+  virtual std::size_t blobCount() const { return view().blobs.size(); }
+
+  // Checkpoints (common/checkpoint.hpp): the station's whole state, generators included, so that a
+  // model made by the same factory and restored continues bit for bit as the saved one would have.
+  // restore() is called on a fresh model from the factory (before or instead of setSection). The
+  // defaults throw std::logic_error "this station model cannot be checkpointed".
+  virtual void save(CheckpointWriter& w) const;
+  virtual void restore(CheckpointReader& r);
 };
+
+// Items shared by the stations' checkpoints.
+void saveContours(CheckpointWriter& w, const std::vector<Contour>& loops);
+std::vector<Contour> restoreContours(CheckpointReader& r);
+void saveLoads(CheckpointWriter& w, const SectionLoads& l);
+SectionLoads restoreLoads(CheckpointReader& r);
 
 // Vorticity on a regular grid from the blobs with their own kernel:
 //   Gaussian   zeta(r) = exp(-r^2 / s^2) / (pi s^2)

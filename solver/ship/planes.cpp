@@ -4,7 +4,9 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "solver/common/checkpoint.hpp"
 #include "solver/common/error.hpp"
+#include "solver/section/station_model.hpp"
 
 namespace ssfsrvm::ship {
 
@@ -64,6 +66,32 @@ void TrackPlanes::cut(const geometry::TriMesh& hull, const BodyPose& pose) {
   const geometry::TriMesh moved = toTranslating(hull, pose);
   const geometry::MeshSlicer slicer(moved);
   for (auto& p : planes_) p.loops = slicer.at(p.x);
+}
+
+void TrackPlanes::save(CheckpointWriter& w) const {
+  w.tag("track-planes");
+  w.f64(spec_.spacing), w.f64(lo_), w.f64(hi_), w.f64(speed_);
+  w.f64(t_);
+  w.u64(planes_.size());
+  for (const auto& p : planes_) {
+    w.i64(p.id), w.f64(p.x), w.f64(p.width);
+    section::saveContours(w, p.loops);
+  }
+}
+
+void TrackPlanes::restore(CheckpointReader& r) {
+  r.expect("track-planes");
+  const double spacing = r.f64(), lo = r.f64(), hi = r.f64(), speed = r.f64();
+  if (spacing != spec_.spacing || lo != lo_ || hi != hi_ || speed != speed_)
+    r.fail("planes of another spacing, hull extent or speed");
+  t_ = r.f64();
+  planes_.assign(r.count(28), {});
+  for (auto& p : planes_) {
+    p.id = r.i64();
+    p.x = r.f64();
+    p.width = r.f64();
+    p.loops = section::restoreContours(r);
+  }
 }
 
 }  // namespace ssfsrvm::ship

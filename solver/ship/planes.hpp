@@ -12,6 +12,11 @@
 #include "solver/geometry/slicing.hpp"
 #include "solver/ship/equation_of_motion.hpp"
 
+namespace ssfsrvm {
+class CheckpointWriter;
+class CheckpointReader;
+}  // namespace ssfsrvm
+
 namespace ssfsrvm::ship {
 
 // Where the body is: the 4-DOF displacements (sway, heave, roll, pitch) about the body centre O^,
@@ -57,6 +62,10 @@ public:
 
   const std::vector<Plane>& active() const { return planes_; }
   double speed() const { return speed_; }
+
+  // Checkpoints: the time and the active planes (restore onto a TrackPlanes made with the same spec).
+  void save(CheckpointWriter& w) const;
+  void restore(CheckpointReader& r);
 
 private:
   PlaneSpec spec_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solver/common/checkpoint.hpp"
 #include "solver/section/cauchy_solver.hpp"
 #include "solver/section/domain.hpp"
 #include "solver/section/loads.hpp"
@@ -90,6 +91,44 @@ section::StationView QuasiStaticStation::view() const {
     for (const auto& p : section::moved(loop, c, x_(2), x_(0), x_(1)).points) out.push_back({p.x(), p.y()});
   }
   return v;
+}
+
+void QuasiStaticStation::save(CheckpointWriter& w) const {
+  w.tag("quasi-static-station");
+  w.i64(id_);
+  section::saveContours(w, loops_);
+  w.f64(ref_.real()), w.f64(ref_.imag());
+  w.matrix(a_);
+  w.u64(domains_.size());
+  for (const auto& d : domains_) {
+    w.u64(d.size());
+    for (const cplx& z : d) w.f64(z.real()), w.f64(z.imag());
+  }
+  w.u64(parts_.size());
+  for (const auto& p : parts_) w.matrix(p);
+  w.matrix(x_);
+  w.f64(t_);
+}
+
+void QuasiStaticStation::restore(CheckpointReader& r) {
+  r.expect("quasi-static-station");
+  if (r.i64() != id_) r.fail("a quasi-static station of another plane");
+  loops_ = section::restoreContours(r);
+  const double re = r.f64();
+  ref_ = cplx(re, r.f64());
+  r.matrix(a_);
+  domains_.assign(r.count(9), {});
+  for (auto& d : domains_) {
+    d.resize(r.count(18));
+    for (auto& z : d) {
+      const double zr = r.f64();
+      z = cplx(zr, r.f64());
+    }
+  }
+  parts_.assign(r.count(9), section::Mat3d::Zero());
+  for (auto& p : parts_) r.matrix(p);
+  r.matrix(x_);
+  t_ = r.f64();
 }
 
 }  // namespace ssfsrvm::ship

@@ -24,6 +24,8 @@ public:
   section::SectionLoads loads(double t, const section::Kinematics& k) override;
   void advance(double t, double dt, const section::StepMotion& m) override;
   section::StationView view() const override;
+  void save(CheckpointWriter& w) const override;
+  void restore(CheckpointReader& r) override;
 
 private:
   long id_;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "solver/common/checkpoint.hpp"
 #include "solver/common/error.hpp"
 #include "solver/geometry/slicing.hpp"
 #include "solver/section/loads.hpp"
@@ -205,19 +206,51 @@ void ShipDriver::syncPlanes() {
       } catch (const InputError& e) {
         throw InputError(fmt::format("station plane {} at x = {:.4g} m ({:.4g} m from G)", s.id, s.x + centre_earth_.x(), s.x),
                          e.what());
+      } catch (const NumericalFault& f) {
+        throw f.located(s.id, steps_, t_);
       }
     }
   }
 }
 
+void ShipDriver::rethrowStationError(std::vector<std::exception_ptr>& errors, long step, double time) const {
+  for (std::size_t i = 0; i < errors.size(); ++i) {
+    if (!errors[i]) continue;
+    const ActiveStation& s = stations_[i];
+    try {
+      std::rethrow_exception(errors[i]);
+    } catch (const NumericalFault& f) {
+      throw f.located(s.id, step, time);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("station plane {} at x = {:.4g} m from G", s.id, s.x), e.what());
+    } catch (const std::exception& e) {
+      throw std::runtime_error(fmt::format("station plane {}, step {}, t = {:.6g} s: {}", s.id, step, time, e.what()));
+    }
+  }
+}
+
+namespace {
+bool finiteLoads(const section::SectionLoads& l) { return l.added_mass.allFinite() && l.rest.allFinite(); }
+}  // namespace
+
 void ShipDriver::evaluate(const Eigen::Vector4d& q, const Eigen::Vector4d& v) {
   const long n = static_cast<long>(stations_.size());
-  // Stations are independent: parallel, each with its own state (thread-count independent).
+  std::vector<std::exception_ptr> errors(stations_.size());
+  // Stations are independent: parallel, each with its own state (thread-count independent). An
+  // exception must not leave the parallel region: kept per station and rethrown after it.
 #pragma omp parallel for schedule(dynamic, 1)
   for (long i = 0; i < n; ++i) {
     auto& s = stations_[static_cast<std::size_t>(i)];
-    s.loads = s.model ? s.model->loads(t_, kinematicsAt(q, v, s.x)) : section::SectionLoads{};
+    try {
+      s.loads = s.model ? s.model->loads(t_, kinematicsAt(q, v, s.x)) : section::SectionLoads{};
+      if (!finiteLoads(s.loads))
+        throw NumericalFault("non-finite section loads (added mass or rest force)",
+                             "reduce numerics.dt, or check the section of this plane");
+    } catch (...) {
+      errors[static_cast<std::size_t>(i)] = std::current_exception();
+    }
   }
+  rethrowStationError(errors, steps_, t_);
   if (spec_.share) {
     std::vector<long> ids;
     std::vector<section::SectionLoads> all;
@@ -248,8 +281,14 @@ void ShipDriver::evaluate(const Eigen::Vector4d& q, const Eigen::Vector4d& v) {
     const Eigen::VectorXd x = a.partialPivLu().solve(b);
     for (int i = 0; i < m; ++i) acc_(fr[i]) = x(i);
   }
+  if (spec_.share)  // loads from other processes are checked here too
+    for (const auto& st : stations_)
+      if (!finiteLoads(st.loads))
+        throw NumericalFault("non-finite section loads received from the plane's owner", "reduce numerics.dt", st.id,
+                             steps_, t_);
   if (!acc_.allFinite())
-    throw std::runtime_error(fmt::format("non-finite body acceleration at t = {} s (step {})", t_, steps_));
+    throw NumericalFault("non-finite body acceleration (the mass matrix of eq. (4) is singular or the loads overflow)",
+                         "check condition.mass, condition.kxx and condition.kyy, or reduce numerics.dt", -1, steps_, t_);
   load_ = e.hydrodynamic_rest - e.hydrodynamic_mass * acc_;
 }
 
@@ -268,16 +307,32 @@ void ShipDriver::step() {
   for (int k = 0; k < 4; ++k)
     if (!spec_.free[static_cast<std::size_t>(k)]) q1(k) = q0(k), vp(k) = v0(k);
   const long n = static_cast<long>(stations_.size());
+  std::vector<std::exception_ptr> errors(stations_.size());
+  const std::size_t max_blobs = spec_.max_blobs;
 #pragma omp parallel for schedule(dynamic, 1)
   for (long i = 0; i < n; ++i) {
     auto& s = stations_[static_cast<std::size_t>(i)];
     if (!s.model) continue;
-    section::StepMotion m;
-    m.start = kinematicsAt(q0, v0, s.x);
-    m.end = kinematicsAt(q1, vp, s.x);
-    m.dt = dt;
-    s.model->advance(t_, dt, m);
+    try {
+      section::StepMotion m;
+      m.start = kinematicsAt(q0, v0, s.x);
+      m.end = kinematicsAt(q1, vp, s.x);
+      m.dt = dt;
+      s.model->advance(t_, dt, m);
+      if (max_blobs > 0) {
+        const std::size_t nb = s.model->blobCount();
+        if (nb > max_blobs)
+          throw NumericalFault(fmt::format("{} vortex blobs, above numerics.max_blobs = {} (a runaway blob creation)",
+                                           nb, max_blobs),
+                               "reduce numerics.dt or raise numerics.core; raise numerics.max_blobs if the count is real");
+      }
+    } catch (...) {
+      errors[static_cast<std::size_t>(i)] = std::current_exception();
+    }
   }
+  rethrowStationError(errors, steps_ + 1, t_ + dt);
+  if (!q1.allFinite() || !vp.allFinite())
+    throw NumericalFault("non-finite body displacement or velocity", "reduce numerics.dt", -1, steps_ + 1, t_ + dt);
   t_ += dt;
   ++steps_;
   syncPlanes();
@@ -285,6 +340,68 @@ void ShipDriver::step() {
   state_.velocity = vp;  // the rotation used for G in evaluate()
   evaluate(q1, vp);
   state_.velocity = v0 + 0.5 * dt * (a0 + acc_);
+  if (!state_.velocity.allFinite() || !load_.allFinite())
+    throw NumericalFault("non-finite body velocity or fluid loads", "reduce numerics.dt", -1, steps_, t_);
+}
+
+void ShipDriver::save(CheckpointWriter& w) const {
+  w.tag("ship-driver");
+  w.f64(spec_.dt), w.f64(spec_.speed), w.i64(spec_.stations);
+  w.f64(t_);
+  w.i64(steps_);
+  w.matrix(state_.position);
+  w.matrix(state_.velocity);
+  w.matrix(acc_);
+  w.matrix(load_);
+  w.u64(dropped_.size());
+  for (long id : dropped_) w.i64(id);
+  w.boolean(track_ != nullptr);
+  if (track_) track_->save(w);
+  w.u64(stations_.size());
+  for (const auto& s : stations_) {
+    w.i64(s.id), w.f64(s.x), w.f64(s.width);
+    section::saveContours(w, s.section);
+    section::saveLoads(w, s.loads);
+    w.boolean(s.model != nullptr);  // only the planes this process owns have their state here
+    if (s.model) s.model->save(w);
+  }
+  w.tag("ship-driver-end");
+}
+
+void ShipDriver::restore(CheckpointReader& r) {
+  r.expect("ship-driver");
+  const double dt = r.f64(), speed = r.f64();
+  const long stations = r.i64();
+  if (dt != spec_.dt || speed != spec_.speed || stations != spec_.stations)
+    r.fail(fmt::format("a run with dt = {} s, speed {} m/s and {} stations (this one: {} s, {} m/s, {})", dt, speed,
+                       stations, spec_.dt, spec_.speed, spec_.stations));
+  t_ = r.f64();
+  steps_ = r.i64();
+  r.matrix(state_.position);
+  r.matrix(state_.velocity);
+  r.matrix(acc_);
+  r.matrix(load_);
+  dropped_.assign(r.count(9), 0);
+  for (long& id : dropped_) id = r.i64();
+  if (r.boolean() != (track_ != nullptr)) r.fail("planes of a run at another speed");
+  if (track_) track_->restore(r);
+  std::vector<ActiveStation> next(r.count(28));
+  for (auto& s : next) {
+    s.id = r.i64();
+    s.x = r.f64();
+    s.width = r.f64();
+    s.section = section::restoreContours(r);
+    s.loads = section::restoreLoads(r);
+    const bool has = r.boolean();
+    const bool mine = !spec_.share || spec_.share->owns(s.id);
+    if (has != mine) r.fail(fmt::format("plane {} saved by {} process", s.id, has ? "its owner, not this" : "another"));
+    if (has) {
+      s.model = factory_(s.id);  // fresh, then its saved state
+      s.model->restore(r);
+    }
+  }
+  r.expect("ship-driver-end");
+  stations_ = std::move(next);
 }
 
 std::vector<section::StationView> ShipDriver::views() const {

@@ -30,7 +30,17 @@
 //
 // Stations are independent within a step and are stepped in parallel (OpenMP over stations); each
 // owns its state and its random generator, so results do not depend on the number of threads.
+//
+// Faults: a station's exception is caught inside the parallel loop and rethrown after it, with the
+// plane named; non-finite loads, accelerations or body states and a blob count above max_blobs are
+// NumericalFaults (common/error.hpp) naming the plane (or the body), the step and the time. After a
+// fault the driver's state is partly advanced: keep a save() of the last good step to go back to.
+//
+// Checkpoints: save() writes the whole state (time, step, body state, accelerations, loads, the
+// planes with their sections and the state of every station model this process owns); restore()
+// onto a driver built from the same model, spec and factory continues bit for bit.
 #include <array>
+#include <exception>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -79,6 +89,8 @@ struct DriverSpec {
   // Null: this process steps every plane. Otherwise only the planes it owns have a model here
   // (ActiveStation::model is null for the others) and their loads come through exchange().
   std::shared_ptr<StationShare> share;
+  // Vortex blobs allowed in one station (0: no ceiling); more is a NumericalFault (a runaway creation).
+  std::size_t max_blobs = 0;
 };
 
 struct ActiveStation {
@@ -114,9 +126,15 @@ public:
   // O^ -> G in the translating frame for the present rotation.
   Eigen::Vector3d centreToG() const;
 
+  void save(CheckpointWriter& w) const;
+  // Throws InputError (naming the checkpoint) when the archive is not of this driver's kind of run.
+  void restore(CheckpointReader& r);
+
 private:
   void syncPlanes();   // birth / retirement / sections at the present time
   void evaluate(const Eigen::Vector4d& q, const Eigen::Vector4d& v);  // loads at t_ -> acc_, load_
+  // Rethrows the first station error of a parallel loop (station order) with its plane, step, time.
+  void rethrowStationError(std::vector<std::exception_ptr>& errors, long step, double time) const;
   std::vector<geometry::Contour> cutAt(double x, long id);
   std::vector<long> dropped_;
 

@@ -7,3 +7,5 @@ target_compile_definitions(test_solver_ship_flow PRIVATE SSFSRVM_SOURCE_DIR="${C
 ssfsrvm_add_gtest(test_solver_ship_case SOURCES ../cases/test_ship_case.cpp LIBS ssfsrvm_solver)
 target_include_directories(test_solver_ship_case PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_compile_definitions(test_solver_ship_case PRIVATE SSFSRVM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Checkpoints (save, restore, bit-for-bit resume) and numerical faults of the driver: seconds.
+ssfsrvm_add_gtest(test_solver_ship_checkpoint SOURCES test_ship_checkpoint.cpp LIBS ssfsrvm_solver)
