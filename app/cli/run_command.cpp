@@ -1,10 +1,16 @@
 // `ssfsrvm run CASE.toml --out DIR`: a ship run (solver/cases/ship_case.hpp) on the worker-thread
-// runner, the same code the GUI runs. Writes DIR/traces.csv as it goes (flushed every line) and
-// DIR/summary.json at the end; SIGTERM or Ctrl-C stop it after the step under way and still write
-// the summary (status "stopped"). Progress with ETA on stderr.
+// runner, the same code the GUI runs. Writes DIR/traces.csv as it goes (flushed every line),
+// DIR/checkpoint.bin every numerics.checkpoint_every seconds of simulated time and DIR/summary.json at
+// the end; SIGTERM or Ctrl-C stop it after the step under way and still write a checkpoint and the
+// summary (status "stopped"). `ssfsrvm run --resume DIR [--set numerics.t_end=...]` continues from
+// DIR/checkpoint.bin (the case is inside it). A numerical fault stops the run with status "failed",
+// the diagnostic on stderr and in the summary, a checkpoint of the last good step and exit code 3.
+// Progress with ETA on stderr.
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <filesystem>
+#include <optional>
 #include <fmt/format.h>
 #include <iostream>
 #include <thread>
@@ -26,7 +32,9 @@ extern "C" void onSignal(int s) { g_signal = s; }
 struct RunCliOptions {
   cases::ShipCase ship;
   cases::ParamTable table;
-  std::string out;
+  std::string out, resume;
+  std::optional<cases::RunCheckpoint> checkpoint;
+  bool has_case = false;
   bool quiet = false, print_template = false;
 };
 
@@ -39,8 +47,22 @@ void addRunCommand(CLI::App& app, Runner& run) {
   cases::declareShipCase(o.table, o.ship);
   // The file first, --set after it: option callbacks run in the order they are declared.
   cmd->add_option_function<std::string>(
-      "case", [](const std::string& file) { o.table.loadFile(file); },
+      "case",
+      [](const std::string& file) {
+        o.has_case = true;
+        o.table.loadFile(file);
+      },
       "Case file (TOML): [hull] [condition] [fluid] [bilge_keel] [stations] [motion] [initial] [numerics] [output]");
+  // Before --set: the checkpoint's parameters first, then the overrides.
+  cmd->add_option_function<std::string>(
+      "--resume",
+      [](const std::string& dir) {
+        o.resume = dir;
+        o.checkpoint = cases::readRunCheckpoint(std::filesystem::path(dir) / "checkpoint.bin");
+        cases::loadCheckpointParameters(*o.checkpoint, o.table);
+      },
+      "Continue the run whose output directory is DIR from DIR/checkpoint.bin (the case is read from it; --set "
+      "numerics.t_end=... runs it further); output to DIR unless --out is given");
   cmd->add_option_function<std::vector<std::string>>(
       "--set",
       [](const std::vector<std::string>& items) {
@@ -55,11 +77,25 @@ void addRunCommand(CLI::App& app, Runner& run) {
       std::cout << o.table.toToml();
       return 0;
     }
+    if (o.checkpoint && o.has_case)
+      throw InputError("--resume", "give a case file or --resume DIR, not both (the case is in the checkpoint)");
+    if (o.checkpoint && o.out.empty()) o.out = o.resume;
     if (o.out.empty()) throw InputError("--out", "give the output directory");
+    if (o.checkpoint) cases::checkResumeChanges(*o.checkpoint, o.table);
     cases::recordParameters(o.table, o.ship);
     const cases::RunPlacement placement = runPlacement();
     const bool lead = placement.writes_traces;  // the process that reports (rank 0 under MPI)
-    auto sim = cases::makeShipRun(o.ship, o.out, placement);  // InputErrors surface here, before the worker starts
+    // InputErrors surface here, before the worker starts.
+    std::unique_ptr<cases::Simulation<cases::RunSnapshot>> sim;
+    try {
+      sim = o.checkpoint ? cases::resumeShipRun(o.ship, *o.checkpoint, o.out, placement)
+                         : cases::makeShipRun(o.ship, o.out, placement);
+    } catch (const NumericalFault& f) {  // before the first step: the case's initial state is the input at fault
+      throw InputError("the initial state", f.what());
+    }
+    if (o.checkpoint && lead && !o.quiet)
+      std::cerr << fmt::format("ssfsrvm: resuming {} at step {}, t = {:.6g} s\n", o.checkpoint->file.string(),
+                               o.checkpoint->step, o.checkpoint->t);
     std::signal(SIGTERM, onSignal);
     std::signal(SIGINT, onSignal);
     const bool tty = isatty(2) != 0;
@@ -87,8 +123,20 @@ void addRunCommand(CLI::App& app, Runner& run) {
         if (done) {
           if (lead && tty && !o.quiet) std::cerr << "\n";
           if (state == cases::RunState::Failed) {
-            std::cerr << "ssfsrvm: the run failed: " << runner.error() << "\n";
+            // A numerical fault: exit 3; bad input found while running (a section the flow refuses): 2.
             code = 1;
+            try {
+              if (auto f = runner.failure()) std::rethrow_exception(f);
+            } catch (const NumericalFault&) {
+              code = 3;
+            } catch (const InputError&) {
+              code = 2;
+            } catch (...) {
+            }
+            std::cerr << "ssfsrvm: the run failed: " << runner.error()
+                      << (code == 3 ? fmt::format(" (traces and a checkpoint of the last good step kept in {})", o.out)
+                                    : std::string())
+                      << "\n";
           }
           break;
         }

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <deque>
+#include <exception>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -82,6 +83,12 @@ public:
     return error_;
   }
   long steps() const { return steps_; }
+  // The exception that failed the run (null unless state() is Failed): rethrow it to tell a
+  // NumericalFault from an InputError or an internal error.
+  std::exception_ptr failure() const {
+    std::lock_guard<std::mutex> lock(snapshot_mutex_);
+    return failure_;
+  }
 
 private:
   void publish(Snapshot s) {
@@ -117,6 +124,7 @@ private:
       {
         std::lock_guard<std::mutex> lock(snapshot_mutex_);
         error_ = e.what();
+        failure_ = std::current_exception();
       }
       state_ = RunState::Failed;
     }
@@ -127,6 +135,7 @@ private:
   mutable std::mutex snapshot_mutex_;
   std::shared_ptr<const Snapshot> snapshot_;
   std::string error_;
+  std::exception_ptr failure_;
   std::mutex queue_mutex_;
   std::condition_variable wake_;
   std::deque<Edit> edits_;

@@ -1,5 +1,6 @@
 #include "solver/cases/ship_case.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -15,6 +16,7 @@
 
 #include "solver/analysis/decay.hpp"
 #include "solver/cases/hull_report.hpp"
+#include "solver/common/checkpoint.hpp"
 #include "solver/common/error.hpp"
 #include "solver/geometry/default_hull.hpp"
 #include "solver/geometry/mesh_io.hpp"
@@ -78,6 +80,15 @@ void declareShipCase(ParamTable& t, ShipCase& c) {
   t.add("numerics.added_mass", &c.added_mass, "Quasi-static stations: include the infinite-frequency added mass");
   t.add("numerics.body_panels", &c.body_panels, "Panels on the wetted body of each station").range(8, 4000);
   t.add("numerics.threads", &c.threads, "Threads over stations; 0: OpenMP's default").range(0, 1024);
+  t.add("numerics.checkpoint_every", &c.checkpoint_every,
+        "Simulated time between checkpoints (DIR/checkpoint.bin, for ssfsrvm run --resume DIR); 0: only when "
+        "stopped, failed or finished",
+        "s")
+      .range(0.0, 1e6);
+  t.add("numerics.max_blobs", &c.max_blobs,
+        "Vortex blobs allowed in one station; more stops the run as a numerical fault (a runaway creation); 0: no "
+        "ceiling")
+      .range(0, 2000000000);
   t.add("output.trace_every", &c.trace_every, "Write a trace line every N steps").range(1, 1000000);
   t.add("output.vorticity_stations", &c.vorticity_stations,
         "Planes to write the vorticity of, as chi/L from the bow (the nearest active plane), e.g. [0.504]")
@@ -196,9 +207,11 @@ std::string duration(double s) {
   return n >= 3600 ? fmt::format("{}h{:02}m", n / 3600, (n / 60) % 60) : fmt::format("{}m{:02}s", n / 60, n % 60);
 }
 
+constexpr const char* kCheckpointName = "checkpoint.bin";
+
 class ShipRun : public Simulation<RunSnapshot> {
 public:
-  ShipRun(const ShipCase& c, const std::filesystem::path& out, RunPlacement placement)
+  ShipRun(const ShipCase& c, const std::filesystem::path& out, RunPlacement placement, const RunCheckpoint* resume = nullptr)
       : case_(c), out_(out), placement_(std::move(placement)) {
     start_ = std::chrono::steady_clock::now();
     if (case_.parameters.empty()) {  // called without a table: list the values with their declared defaults
@@ -247,6 +260,7 @@ public:
     ds.gravity = case_.g;
     ds.free = {case_.free_sway, case_.free_heave, case_.free_roll, case_.free_pitch};
     ds.share = placement_.share;
+    ds.max_blobs = static_cast<std::size_t>(std::max(case_.max_blobs, 0));
     ds.piercing_only = case_.station_model == "flow";  // the section flow has one body piercing the surface
     if (case_.equilibrate) {
       const Eigen::Vector2d eq = ship::stripEquilibrium(m, ds, ci().rho);
@@ -260,19 +274,30 @@ public:
 #endif
     driver_ = std::make_unique<ship::ShipDriver>(std::move(m), ds, factory());
     steps_total_ = static_cast<long>(std::ceil(case_.t_end / case_.dt - 1e-9));
+    checkpoint_steps_ = case_.checkpoint_every > 0 ? std::max(1L, std::lround(case_.checkpoint_every / case_.dt)) : 0;
 
+    if (resume) restoreFrom(*resume);
     if (!out_.empty()) std::filesystem::create_directories(out_);
     if (!out_.empty() && placement_.writes_traces) {
+      // A resumed run rewrites the lines up to its checkpoint (the same bytes the first run wrote;
+      // a killed run's lines after the checkpoint go) and appends from there.
       csv_.open(out_ / "traces.csv");
       if (!csv_) throw InputError((out_ / "traces.csv").string(), "cannot write");
       csv_ << "t,sway,heave,roll,pitch,sway_rate,heave_rate,roll_rate,pitch_rate,F_sway,F_heave,M_roll,M_pitch,roll_deg\n";
+      for (std::size_t i = 0; i < trace_.size(); ++i) writeLine(trace_[i]);
+      csv_.flush();
     }
-    record();
+    checkpoints_ = !out_.empty() && placement_.writes_traces && !placement_.share;
+    if (!resume) record();
+    keepGoodState();
   }
 
   ~ShipRun() override {
     try {
-      if (!summary_written_) writeSummary(finished() ? "finished" : "stopped");
+      if (!summary_written_) {
+        if (!finished()) writeCheckpoint();  // stopped (SIGTERM, Ctrl-C, the GUI's Stop): resumable
+        writeSummary(finished() ? "finished" : "stopped");
+      }
     } catch (...) {  // a destructor must not throw; the trace is already on disk
     }
   }
@@ -285,13 +310,28 @@ public:
     try {
       driver_->step();
     } catch (const std::exception& e) {
+      // The driver is part way into the failed step: the checkpoint keeps the last good one.
       error_ = e.what();
+      if (const auto* f = dynamic_cast<const NumericalFault*>(&e))
+        fault_ = {{"what", f->problem()}, {"plane", f->plane()},          {"step", f->step()},
+                  {"t_s", f->time()},     {"suggestion", f->suggestion()}};
+      try {
+        writeCheckpoint();
+      } catch (const std::exception& w) {
+        warnings_.push_back(std::string("no checkpoint of the last good step: ") + w.what());
+      }
       writeSummary("failed");
       throw;
     }
     if (driver_->steps() % case_.trace_every == 0 || finished()) record();
     writeVorticity();
-    if (finished()) writeSummary("finished");
+    keepGoodState();
+    if (finished()) {
+      writeCheckpoint();  // a finished run can be continued with --resume --set numerics.t_end=...
+      writeSummary("finished");
+    } else if (checkpoint_steps_ > 0 && driver_->steps() % checkpoint_steps_ == 0) {
+      writeCheckpoint();
+    }
   }
 
   bool finished() const override { return driver_->steps() >= steps_total_; }
@@ -304,7 +344,7 @@ public:
     s.step = driver_->steps();
     s.steps = steps_total_;
     const double wall = wallTime();
-    s.steps_per_second = wall > 0 ? static_cast<double>(s.step) / wall : 0;
+    s.steps_per_second = wall > 0 ? static_cast<double>(s.step - first_step_) / wall : 0;  // this process's steps
     s.eta_seconds = s.steps_per_second > 0 ? static_cast<double>(s.steps - s.step) / s.steps_per_second : -1;
     s.status = fmt::format("{}: t = {:.2f} / {:.2f} s, step {}/{}, {:.1f} steps/s, roll {:+.2f} deg, ETA {}", case_.name,
                            s.t, s.t_end, s.step, s.steps, s.steps_per_second,
@@ -374,13 +414,84 @@ private:
     s.load = driver_->fluidLoads();
     trace_.push(s);
     if (csv_.is_open()) {
-      csv_ << fmt::format("{:.10g}", s.t);
-      for (int k = 0; k < 4; ++k) csv_ << fmt::format(",{:.10g}", s.position(k));
-      for (int k = 0; k < 4; ++k) csv_ << fmt::format(",{:.10g}", s.velocity(k));
-      for (int k = 0; k < 4; ++k) csv_ << fmt::format(",{:.10g}", s.load(k));
-      csv_ << fmt::format(",{:.10g}\n", s.position(ship::Roll) / kDeg);
+      writeLine(s);
       csv_.flush();  // a killed run keeps every line it computed
     }
+  }
+
+  void writeLine(const TraceSample& s) {
+    csv_ << fmt::format("{:.10g}", s.t);
+    for (int k = 0; k < 4; ++k) csv_ << fmt::format(",{:.10g}", s.position(k));
+    for (int k = 0; k < 4; ++k) csv_ << fmt::format(",{:.10g}", s.velocity(k));
+    for (int k = 0; k < 4; ++k) csv_ << fmt::format(",{:.10g}", s.load(k));
+    csv_ << fmt::format(",{:.10g}\n", s.position(ship::Roll) / kDeg);
+  }
+
+  // The driver's state after the last completed step, kept in memory (a fault leaves the driver
+  // part way into a step). A station model that cannot be checkpointed turns checkpoints off.
+  void keepGoodState() {
+    if (!checkpoints_) return;
+    try {
+      CheckpointWriter w;
+      driver_->save(w);
+      good_ = std::move(w);
+      good_step_ = driver_->steps();
+      good_t_ = driver_->time();
+    } catch (const std::logic_error& e) {
+      checkpoints_ = false;
+      warnings_.push_back(std::string("checkpoints off: ") + e.what());
+      std::cerr << "ssfsrvm: warning: checkpoints off: " << e.what() << "\n";
+    }
+  }
+
+  // out_/checkpoint.bin: the parameters, the trace so far, then the driver of the last good step.
+  void writeCheckpoint() {
+    if (!checkpoints_ || good_.empty()) return;
+    const auto t0 = std::chrono::steady_clock::now();
+    CheckpointWriter w;
+    w.tag("ship-run");
+    w.i64(good_step_);
+    w.f64(good_t_);
+    w.u64(case_.parameters.size());
+    for (const auto& p : case_.parameters) w.str(p.key), w.str(p.value), w.str(p.origin);
+    w.tag("trace");
+    w.u64(trace_.size());
+    for (std::size_t i = 0; i < trace_.size(); ++i) {
+      const TraceSample& s = trace_[i];
+      w.f64(s.t);
+      for (int k = 0; k < 4; ++k) w.f64(s.position(k)), w.f64(s.velocity(k)), w.f64(s.load(k));
+    }
+    w.u64(vorticity_files_.size());
+    for (const auto& f : vorticity_files_) w.str(f);
+    w.f64(wallTime() + wall_before_);
+    w.append(good_);
+    writeCheckpointFile(out_ / kCheckpointName, w);
+    checkpoint_ = {{"file", (out_ / kCheckpointName).string()},
+                   {"step", good_step_},
+                   {"t_s", good_t_},
+                   {"bytes", w.bytes().size()},
+                   {"write_time_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+  }
+
+  // The inverse of writeCheckpoint after the parameters (read by readRunCheckpoint).
+  void restoreFrom(const RunCheckpoint& ck) {
+    CheckpointReader& r = *ck.state;
+    r.expect("trace");
+    const std::size_t n = r.count(13 * 9);
+    for (std::size_t i = 0; i < n; ++i) {
+      TraceSample s;
+      s.t = r.f64();
+      for (int k = 0; k < 4; ++k) s.position(k) = r.f64(), s.velocity(k) = r.f64(), s.load(k) = r.f64();
+      trace_.push(s);
+    }
+    vorticity_files_.assign(r.count(9), {});
+    for (auto& f : vorticity_files_) f = r.str();
+    wall_before_ = r.f64();
+    driver_->restore(r);
+    if (!r.atEnd()) r.fail("data after the end of the state");
+    if (driver_->steps() != ck.step) r.fail("a state of another step than its header");
+    resumed_ = {{"file", ck.file.string()}, {"step", ck.step}, {"t_s", ck.t}};
+    first_step_ = ck.step;
   }
 
   // VTK XML image data of the blobs' vorticity (section::vorticityOnGrid) in the planes nearest the
@@ -435,9 +546,12 @@ private:
     j["case"] = case_.name;
     j["status"] = status;
     if (!error_.empty()) j["error"] = error_;
+    if (!fault_.is_null()) j["fault"] = fault_;
     j["t_s"] = driver_->time();
     j["steps"] = driver_->steps();
-    j["wall_time_s"] = wallTime();
+    j["wall_time_s"] = wallTime() + wall_before_;
+    if (!resumed_.is_null()) j["resumed_from"] = resumed_;
+    if (!checkpoint_.is_null()) j["checkpoint"] = checkpoint_;
     j["hull"] = {{"source", hull_path_},
                  {"name", report_.hull_name},
                  {"warnings", warnings_},
@@ -493,7 +607,11 @@ private:
   std::vector<std::string> warnings_, vorticity_files_;
   double mass_ = 0, gm_ = 0, kxx_ = 0, kyy_ = 0;
   Eigen::Vector2d equilibrium_ = Eigen::Vector2d::Zero();
-  nlohmann::json tank_;
+  nlohmann::json tank_, fault_, checkpoint_, resumed_;
+  bool checkpoints_ = false;
+  CheckpointWriter good_;  // the driver after the last completed step
+  long good_step_ = 0, checkpoint_steps_ = 0, first_step_ = 0;
+  double good_t_ = 0, wall_before_ = 0;  // wall time of the runs before a resume
   std::unique_ptr<ship::ShipDriver> driver_;
   long steps_total_ = 0;
   TraceLog trace_;
@@ -506,6 +624,53 @@ private:
 std::unique_ptr<Simulation<RunSnapshot>> makeShipRun(const ShipCase& c, const std::filesystem::path& out_dir,
                                                      RunPlacement placement) {
   return std::make_unique<ShipRun>(c, out_dir, std::move(placement));
+}
+
+RunCheckpoint readRunCheckpoint(const std::filesystem::path& file) {
+  RunCheckpoint ck;
+  ck.file = file;
+  ck.state = std::make_shared<CheckpointReader>(readCheckpointFile(file));
+  CheckpointReader& r = *ck.state;
+  r.expect("ship-run");
+  ck.step = static_cast<long>(r.i64());
+  ck.t = r.f64();
+  ck.parameters.resize(r.count(27));
+  for (auto& p : ck.parameters) {
+    p.key = r.str();
+    p.value = r.str();
+    p.origin = r.str();
+  }
+  return ck;
+}
+
+void loadCheckpointParameters(const RunCheckpoint& ck, ParamTable& table) {
+  for (const auto& p : ck.parameters) {
+    try {
+      table.setFromText(p.key, p.value, p.origin);
+    } catch (const InputError& e) {
+      throw InputError(ck.file.string(), fmt::format("its parameter {} = {} does not load here: {}", p.key, p.value, e.what()));
+    }
+  }
+}
+
+void checkResumeChanges(const RunCheckpoint& ck, const ParamTable& table) {
+  static const std::vector<std::string> may_change = {
+      "numerics.t_end",         "numerics.checkpoint_every", "numerics.threads",        "numerics.max_blobs",
+      "output.vorticity_times", "output.vorticity_stations", "output.vorticity_cells", "data.dir",
+      "case.name"};
+  for (const auto& p : ck.parameters) {
+    const Param* now = table.find(p.key);
+    if (!now || now->valueText() == p.value) continue;
+    if (std::find(may_change.begin(), may_change.end(), p.key) == may_change.end())
+      throw InputError(now->origin, fmt::format("{} cannot change on --resume: the saved state was computed with {} = {}",
+                                                p.key, p.key, p.value));
+  }
+}
+
+std::unique_ptr<Simulation<RunSnapshot>> resumeShipRun(const ShipCase& c, const RunCheckpoint& ck,
+                                                       const std::filesystem::path& out_dir, RunPlacement placement) {
+  if (placement.share) throw InputError("--resume", "a run spread over processes cannot be resumed yet");
+  return std::make_unique<ShipRun>(c, out_dir, std::move(placement), &ck);
 }
 
 }  // namespace ssfsrvm::cases

@@ -18,6 +18,10 @@
 #include "solver/cases/runner.hpp"
 #include "solver/ship/station_share.hpp"
 
+namespace ssfsrvm {
+class CheckpointReader;
+}  // namespace ssfsrvm
+
 namespace ssfsrvm::cases {
 
 struct BilgeKeelInput {  // one pair of keels (both sides), the [bilge_keel] table
@@ -53,6 +57,8 @@ struct ShipCase {
   bool added_mass = true;  // quasi-static stations: infinite-frequency added mass of the calm section
   int body_panels = 120;
   int threads = 0;         // 0: OpenMP's default
+  double checkpoint_every = 5.0;  // s of simulated time between checkpoints (0: only at the stop and the end)
+  int max_blobs = 200000;         // vortex blobs allowed per station (0: no ceiling)
   // Output
   int trace_every = 1;     // write a trace line every N steps
   std::vector<double> vorticity_stations;  // chi/L from the bow of the planes to write vorticity at
@@ -88,7 +94,32 @@ struct RunPlacement {
   std::shared_ptr<ship::StationShare> share;  // null: this process steps every plane
   bool writes_traces = true;
 };
+// Checkpoints (out_dir/checkpoint.bin, common/checkpoint.hpp): written every numerics.checkpoint_every
+// seconds of simulated time, at the end, when the run is stopped (destroyed before its end) and,
+// after a failure, with the state of the last good step. A single-process run only (placement.share
+// null): a run spread over processes writes none yet. Written atomically (temporary file, rename).
 std::unique_ptr<Simulation<RunSnapshot>> makeShipRun(const ShipCase& c, const std::filesystem::path& out_dir,
                                                      RunPlacement placement = {});
+
+// A checkpoint as read back: the run's parameters (values and origins) and, behind them, its state.
+struct RunCheckpoint {
+  std::filesystem::path file;
+  long step = 0;
+  double t = 0;  // s
+  std::vector<ShipCase::Setting> parameters;
+  std::shared_ptr<CheckpointReader> state;  // positioned after the parameters
+};
+// InputError naming the file for an absent, truncated, corrupt or other-version checkpoint.
+RunCheckpoint readRunCheckpoint(const std::filesystem::path& file);
+// Sets the table to the checkpoint's values (with their original origins); --set may follow.
+void loadCheckpointParameters(const RunCheckpoint& ck, ParamTable& table);
+// InputError for a key whose value differs from the checkpoint's but cannot change on resume (all but
+// the end time, checkpoint interval, threads, blob ceiling, vorticity output, data.dir and the name).
+void checkResumeChanges(const RunCheckpoint& ck, const ParamTable& table);
+// The run continued from the checkpoint: out_dir/traces.csv is rewritten up to the checkpoint's step
+// (the lines of a killed run after it go) and appended to; the traces come out bit for bit as those of
+// the run that was not interrupted. `c` is the case of loadCheckpointParameters (and --set).
+std::unique_ptr<Simulation<RunSnapshot>> resumeShipRun(const ShipCase& c, const RunCheckpoint& ck,
+                                                       const std::filesystem::path& out_dir, RunPlacement placement = {});
 
 }  // namespace ssfsrvm::cases

@@ -10,6 +10,10 @@ set_tests_properties(cli_commands PROPERTIES ENVIRONMENT "DISPLAY=")
 add_test(NAME run_cli
   COMMAND ${CMAKE_COMMAND} -DEXE=${SSFSRVM_EXE} -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run_cli
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+# Kill (SIGKILL) and resume: the traces come out byte for byte as an uninterrupted run's (seconds).
+add_test(NAME run_resume_cli
+  COMMAND ${CMAKE_COMMAND} -DEXE=${SSFSRVM_EXE} -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run_resume
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_resume_cli.cmake)
 
 # `ssfsrvm render-run` hands over to the workbench's headless mode: only where that is built.
 if(TARGET ssfsrvm-workbench)

@@ -43,15 +43,35 @@ expect_bad(run_unknown_key_line "bad.toml:3" run ${WORK}/bad.toml --out ${WORK}/
 file(WRITE ${WORK}/heeled.toml "[condition]\nheel = 5\n")
 expect_bad(run_heeled_calm "condition.heel" run ${WORK}/heeled.toml --out ${WORK}/bad)
 
-# SIGTERM: a long run stopped after 3 s keeps every step it made and says so in the summary.
-execute_process(COMMAND timeout -s TERM 3 ${EXE} run ${CASE} ${quick} --set numerics.t_end=100000 --out ${WORK}/term
+# A time step above the free-surface stability limit is refused at the start, with the limit.
+expect_bad(run_dt_above_limit "numerics.dt: dt = 0.2 s is above the stability limit [0-9.]+ s of the explicit free-surface step"
+           run ${CASE} --set numerics.dt=0.2 --out ${WORK}/bad)
+
+# SIGTERM: a long run stopped after 3 s keeps every step it made, says so in the summary and writes
+# a checkpoint (periodic ones are off here: the one there is the stop's) that --resume reads.
+execute_process(COMMAND timeout -s TERM 3 ${EXE} run ${CASE} ${quick} --set numerics.t_end=100000
+                        --set numerics.checkpoint_every=0 --out ${WORK}/term
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 file(STRINGS ${WORK}/term/traces.csv rows)
 list(LENGTH rows n)
 file(READ ${WORK}/term/summary.json summary)
 string(JSON status GET "${summary}" status)
+string(JSON ck_step ERROR_VARIABLE no_ck GET "${summary}" checkpoint step)
+math(EXPR last_step "${n} - 2")  # header and t = 0
 if(n LESS 3 OR NOT status STREQUAL "stopped")
   message(SEND_ERROR "run SIGTERM: ${n} trace lines, status '${status}' (exit ${rc}: ${err})")
+elseif(NOT EXISTS ${WORK}/term/checkpoint.bin OR no_ck OR NOT ck_step EQUAL last_step)
+  message(SEND_ERROR "run SIGTERM: no checkpoint of the last step ${last_step} (summary: checkpoint step '${ck_step}')")
 else()
-  message(STATUS "ok run_sigterm: ${n} trace lines kept, exit ${rc}")
+  message(STATUS "ok run_sigterm: ${n} trace lines kept, checkpoint at step ${ck_step}, exit ${rc}")
+endif()
+# Resumed to just after the stop: one more step (the stop's case had t_end = 100000: brought in).
+math(EXPR next_lines "${n} + 1")
+math(EXPR half_steps "2 * ${ck_step} + 1")  # t_end = (step + 1/2) dt, dt = 0.02 s
+execute_process(COMMAND ${EXE} run --resume ${WORK}/term --set numerics.t_end=${half_steps}e-2 --quiet
+  RESULT_VARIABLE rc ERROR_VARIABLE err)
+file(STRINGS ${WORK}/term/traces.csv rows)
+list(LENGTH rows n2)
+if(NOT rc EQUAL 0 OR NOT n2 EQUAL next_lines)
+  message(SEND_ERROR "run SIGTERM resume: exit ${rc}, ${n2} lines (expected ${next_lines}): ${err}")
 endif()
