@@ -154,6 +154,16 @@ Resolved resolve(const ShipCase& c) {
                                                 c.hull.hull, path.string()));
     r.loaded = geometry::loadHull(path, io);
     r.hull_path = path.string();
+    // Units: a mesh in mm read as metres is a 3 km ship, one in m read as mm a 3 mm model. No ship
+    // (458 m the longest built) or towing-tank model (0.1 m and up) is outside these bounds.
+    const geometry::Box3 b = r.loaded.mesh.bounds();
+    const double length = (b.hi - b.lo).maxCoeff();
+    constexpr double kShortest = 0.1, kLongest = 600.0;
+    if (!(length >= kShortest && length <= kLongest))
+      throw InputError("hull.unit",
+                       fmt::format("'{}' is {:.4g} m long with hull.unit = {} and hull.scale = {}: no ship or ship model "
+                                   "is ({} to {} m); is the unit right?",
+                                   c.hull.hull, length, c.hull.unit, c.hull.scale, kShortest, kLongest));
   }
   const ConditionInput& ci = c.condition;
   if (ci.draft && ci.mass) throw InputError("condition.draft/condition.mass", "give the draft or the mass, not both");
