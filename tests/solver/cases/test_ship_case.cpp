@@ -136,3 +136,64 @@ TEST(ShipCase, TheShippedCaseFilesLoadAndBuildARun) {
     EXPECT_TRUE(s.trace.size() >= 1) << name;
   }
 }
+
+namespace {
+std::string bytesOf(const std::filesystem::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+}  // namespace
+
+TEST(ShipCase, AStoppedRunResumesFromItsCheckpointToTheSameTraceBytes) {
+  ShipCase c0 = quick();
+  c0.trace_every = 2;          // the resumed run keeps the schedule of trace lines
+  c0.checkpoint_every = 0.1;   // every 5 steps
+  const auto ref = scratch("resume_ref"), out = scratch("resume");
+  {
+    auto run = makeShipRun(c0, ref);
+    while (!run->finished()) run->step();
+  }
+  {
+    auto run = makeShipRun(c0, out);
+    for (int n = 0; n < 7; ++n) run->step();
+  }  // stopped at step 7: its checkpoint is of step 7, not of the periodic one at 5
+  std::ifstream in(out / "summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  EXPECT_EQ(summary["status"], "stopped");
+  EXPECT_EQ(summary["checkpoint"]["step"], 7);
+  std::ofstream(out / "traces.csv", std::ios::app) << "9.99,a line the checkpoint does not know\n";
+
+  const RunCheckpoint ck = readRunCheckpoint(out / "checkpoint.bin");
+  EXPECT_EQ(ck.step, 7);
+  EXPECT_NEAR(ck.t, 0.14, 1e-12);
+  ShipCase c;
+  ParamTable t;
+  declareShipCase(t, c);
+  loadCheckpointParameters(ck, t);
+  EXPECT_EQ(c.trace_every, 2);
+  EXPECT_EQ(c.dt, 0.02);
+  EXPECT_EQ(t.find("numerics.dt")->origin, "api");  // the origins of the first run are kept
+  EXPECT_NO_THROW(checkResumeChanges(ck, t));
+  recordParameters(t, c);
+  {
+    auto run = resumeShipRun(c, ck, out);
+    while (!run->finished()) run->step();
+  }
+  EXPECT_EQ(bytesOf(out / "traces.csv"), bytesOf(ref / "traces.csv"));
+  std::ifstream in2(out / "summary.json");
+  const auto s2 = nlohmann::json::parse(in2);
+  EXPECT_EQ(s2["status"], "finished");
+  EXPECT_EQ(s2["resumed_from"]["step"], 7);
+
+  t.assign("numerics.dt=0.01");
+  try {
+    checkResumeChanges(ck, t);
+    FAIL() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "--set");
+    EXPECT_NE(e.problem().find("numerics.dt cannot change on --resume"), std::string::npos) << e.what();
+  }
+  t.assign("numerics.dt=0.02");
+  t.assign("numerics.t_end=1.0");  // may change: the run goes further
+  EXPECT_NO_THROW(checkResumeChanges(ck, t));
+}
