@@ -282,7 +282,10 @@ public:
 #ifdef _OPENMP
     if (case_.threads > 0) omp_set_num_threads(case_.threads);
 #endif
-    driver_ = std::make_unique<ship::ShipDriver>(std::move(m), ds, factory());
+    ship::StationFactory make = factory();
+    if (placement_.station_hook)
+      make = [make, hook = placement_.station_hook](long id) { return hook(id, make(id)); };
+    driver_ = std::make_unique<ship::ShipDriver>(std::move(m), ds, std::move(make));
     steps_total_ = static_cast<long>(std::ceil(case_.t_end / case_.dt - 1e-9));
     checkpoint_steps_ = case_.checkpoint_every > 0 ? std::max(1L, std::lround(case_.checkpoint_every / case_.dt)) : 0;
 

@@ -6,6 +6,7 @@
 // Case-file sections: [hull] [condition] [fluid] [bilge_keel] [stations] [motion] [initial]
 // [numerics] [output] [data]; `ssfsrvm case-template` / ParamTable::toToml list every key.
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -93,6 +94,8 @@ std::optional<geometry::BilgeKeelSpec> bilgeKeelSpec(const BilgeKeelInput& keel,
 struct RunPlacement {
   std::shared_ptr<ship::StationShare> share;  // null: this process steps every plane
   bool writes_traces = true;
+  // Wraps every station model this process makes (null: none): fault injection in tests, instrumentation.
+  std::function<std::unique_ptr<section::StationModel>(long plane_id, std::unique_ptr<section::StationModel>)> station_hook;
 };
 // Checkpoints (out_dir/checkpoint.bin, common/checkpoint.hpp): written every numerics.checkpoint_every
 // seconds of simulated time, at the end, when the run is stopped (destroyed before its end) and,

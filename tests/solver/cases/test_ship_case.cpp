@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "solver/cases/ship_case.hpp"
+#include "solver/common/checkpoint.hpp"
 #include "solver/common/error.hpp"
 #include "support/data_dir.hpp"
 
@@ -196,4 +197,73 @@ TEST(ShipCase, AStoppedRunResumesFromItsCheckpointToTheSameTraceBytes) {
   t.assign("numerics.dt=0.02");
   t.assign("numerics.t_end=1.0");  // may change: the run goes further
   EXPECT_NO_THROW(checkResumeChanges(ck, t));
+}
+
+namespace {
+// Delegates to the real station; its loads turn NaN from time `nan_at` on.
+struct NanAfter : section::StationModel {
+  std::unique_ptr<section::StationModel> inner;
+  double nan_at = 1e9;
+  void setSection(const std::vector<section::Contour>& l, section::cplx r) override { inner->setSection(l, r); }
+  section::SectionLoads loads(double t, const section::Kinematics& k) override {
+    section::SectionLoads l = inner->loads(t, k);
+    if (t >= nan_at) l.rest(2) = NAN;
+    return l;
+  }
+  void advance(double t, double dt, const section::StepMotion& m) override { inner->advance(t, dt, m); }
+  section::StationView view() const override { return inner->view(); }
+  void save(CheckpointWriter& w) const override { inner->save(w); }
+  void restore(CheckpointReader& r) override { inner->restore(r); }
+};
+}  // namespace
+
+TEST(ShipCase, ANumericalFaultStopsTheRunAndKeepsTheTraceAndACheckpointOfTheLastGoodStep) {
+  ShipCase c = quick();
+  c.checkpoint_every = 0;  // the checkpoint there is the fault's
+  const auto ref = scratch("fault_ref"), out = scratch("fault");
+  {
+    auto run = makeShipRun(c, ref);
+    while (!run->finished()) run->step();
+  }
+  RunPlacement p;
+  p.station_hook = [&](long id, std::unique_ptr<section::StationModel> m) -> std::unique_ptr<section::StationModel> {
+    auto w = std::make_unique<NanAfter>();
+    w->inner = std::move(m);
+    if (id == 3) w->nan_at = 3 * c.dt - 1e-9;  // loads at t = 3 dt: in step 3
+    return w;
+  };
+  {
+    auto run = makeShipRun(c, out, p);
+    run->step();
+    run->step();
+    try {
+      run->step();
+      FAIL() << "no fault";
+    } catch (const NumericalFault& f) {
+      EXPECT_EQ(f.plane(), 3);
+      EXPECT_EQ(f.step(), 3);
+    }
+  }
+  std::ifstream in(out / "summary.json");
+  const auto s = nlohmann::json::parse(in);
+  EXPECT_EQ(s["status"], "failed");
+  EXPECT_EQ(s["fault"]["plane"], 3);
+  EXPECT_EQ(s["fault"]["step"], 3);
+  EXPECT_NEAR(s["fault"]["t_s"].get<double>(), 0.06, 1e-12);
+  EXPECT_NE(s["fault"]["suggestion"].get<std::string>().find("numerics.dt"), std::string::npos);
+  EXPECT_NE(s["error"].get<std::string>().find("step 3, t = 0.06 s, station plane 3"), std::string::npos) << s["error"];
+  EXPECT_EQ(lines(out / "traces.csv"), 4u);  // header, t = 0 and the two good steps
+  // The checkpoint is of step 2, and resumed without the fault it ends as the run that had none.
+  const RunCheckpoint ck = readRunCheckpoint(out / "checkpoint.bin");
+  EXPECT_EQ(ck.step, 2);
+  ShipCase c2;
+  ParamTable t;
+  declareShipCase(t, c2);
+  loadCheckpointParameters(ck, t);
+  recordParameters(t, c2);
+  {
+    auto run = resumeShipRun(c2, ck, out);
+    while (!run->finished()) run->step();
+  }
+  EXPECT_EQ(bytesOf(out / "traces.csv"), bytesOf(ref / "traces.csv"));
 }
