@@ -3,10 +3,11 @@
 // station share; rank 0 prints one JSON line. bench/mpi/strong_scaling.sh runs it at 1 and 2 ranks
 // and prints the ratio; bench/README.md has the figures and the estimate for 16-64 ranks.
 //   mpirun -np P bench_mpi_stations [--stations N] [--steps K] [--speed U] [--panels M]
-// Keys: ranks, threads, stations, steps, seconds, step_ms, exchange_ms_per_step (inside the share's
+// Keys: ranks, threads, stations, steps, seconds, step_ms (mean), step_ms_median, exchange_ms_per_step (inside the share's
 // exchange: packing, the all-gather and the wait for the slowest rank), allgather_us (the same
-// all-gather alone, repeated: the pure communication), bytes_per_exchange, final_roll (hex float:
+// all-gather alone, repeated, median: the pure communication), bytes_per_exchange, final_roll (hex float:
 // the same for every rank count).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -17,6 +18,15 @@
 
 #include "solver/cases/ship_case.hpp"
 #include "solver/parallel/mpi_share.hpp"
+
+namespace {
+
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   ssfsrvm::parallel::MpiSession session(argc, argv);
@@ -45,14 +55,22 @@ int main(int argc, char** argv) {
   for (int k = 0; k < 2; ++k) sim->step();  // the first steps build the stations' solvers
   parallel::barrier();
   const double ex0 = share ? share->stats().seconds : 0;
+  // Per-step times too: their median resists a machine loaded by other work better than the total.
+  std::vector<double> per_step;
   const auto t0 = std::chrono::steady_clock::now();
-  for (int k = 0; k < steps; ++k) sim->step();
+  for (int k = 0; k < steps; ++k) {
+    const auto a = std::chrono::steady_clock::now();
+    sim->step();
+    per_step.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count());
+  }
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  double median = median_of(per_step);
   double exchange = share ? share->stats().seconds - ex0 : 0;
   const double bytes = share ? share->stats().bytes_last : 0;
   if (ranks > 1) {  // the slowest rank's figures
     MPI_Allreduce(MPI_IN_PLACE, &seconds, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
     MPI_Allreduce(MPI_IN_PLACE, &exchange, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, &median, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   }
   // The all-gather alone, the same sizes as the exchange (15 doubles per plane, planes id % ranks).
   double allgather_us = 0;
@@ -64,21 +82,24 @@ int main(int argc, char** argv) {
     std::vector<double> send(static_cast<std::size_t>(counts[static_cast<std::size_t>(rank)]), 1.0),
         recv(static_cast<std::size_t>(stations * per));
     const int reps = 2000;
+    std::vector<double> each;
     MPI_Barrier(MPI_COMM_WORLD);
-    const double a = MPI_Wtime();
-    for (int k = 0; k < reps; ++k)
+    for (int k = 0; k < reps; ++k) {
+      const double a = MPI_Wtime();
       MPI_Allgatherv(send.data(), counts[static_cast<std::size_t>(rank)], MPI_DOUBLE, recv.data(), counts.data(),
                      displs.data(), MPI_DOUBLE, MPI_COMM_WORLD);
-    allgather_us = (MPI_Wtime() - a) / reps * 1e6;
+      each.push_back(MPI_Wtime() - a);
+    }
+    allgather_us = median_of(each) * 1e6;
     MPI_Allreduce(MPI_IN_PLACE, &allgather_us, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   }
   const cases::RunSnapshot s = sim->snapshot();
   const double roll = s.trace[s.trace.size() - 1].position[2];
   if (rank == 0)
     std::printf("{\"ranks\": %d, \"threads\": %d, \"stations\": %d, \"speed\": %g, \"steps\": %d, \"seconds\": %.4f, "
-                "\"step_ms\": %.3f, \"exchange_ms_per_step\": %.4f, \"allgather_us\": %.2f, \"bytes_per_exchange\": %.0f, "
+                "\"step_ms\": %.3f, \"step_ms_median\": %.3f, \"exchange_ms_per_step\": %.4f, \"allgather_us\": %.2f, \"bytes_per_exchange\": %.0f, "
                 "\"final_roll\": \"%a\"}\n",
-                ranks, omp_get_max_threads(), stations, speed, steps, seconds, 1e3 * seconds / steps,
+                ranks, omp_get_max_threads(), stations, speed, steps, seconds, 1e3 * seconds / steps, 1e3 * median,
                 1e3 * exchange / steps, allgather_us, bytes, roll);
   return 0;
 }

@@ -18,25 +18,36 @@ echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
 one=$(mpirun $flags -np 1 "$exe" "$@")
 # shellcheck disable=SC2086
 two=$(mpirun $flags -np 2 "$exe" "$@")
+# The same at 2 stations (1 rank): the per-step cost that does not grow with the stations.
+# shellcheck disable=SC2086
+few=$(mpirun $flags -np 1 "$exe" "$@" --stations 2)
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
 echo "$one"
 echo "$two"
-python3 - "$one" "$two" <<'PY'
+echo "$few"
+python3 - "$one" "$two" "$few" <<'PY'
 import json, math, sys
-a, b = json.loads(sys.argv[1]), json.loads(sys.argv[2])
-t1, t2 = a["step_ms"], b["step_ms"]
-n = a["stations"]
-x2 = b["allgather_us"] / 1e3          # ms, the pure communication per step at 2 ranks
-# T(p) = S + W ceil(n/p)/n + X(p): S serial (replicated on every rank), W the station work.
-w = 2 * (t1 - t2 + x2)
-s = t1 - w
+a, b, f = (json.loads(x) for x in sys.argv[1:4])
+# Medians of the per-step times (robust against other work on the machine); the means are above.
+t1, t2, tf = a["step_ms_median"], b["step_ms_median"], f["step_ms_median"]
+n, nf = a["stations"], f["stations"]
+# T(p) = S + c ceil(n/p) + X(p): S the part every rank repeats, c one station's step, X the exchange.
+c = (t1 - tf) / (n - nf)
+s = max(0.0, tf - nf * c)  # noise can make the estimate negative: it is small either way
 print(f"stations {n}, {a['steps']} steps: 1 rank {t1:.2f} ms/step, 2 ranks {t2:.2f} ms/step")
 print(f"speed-up {t1 / t2:.3f}, parallel efficiency {t1 / (2 * t2):.3f}")
-print(f"per-station cost {w / n:.3f} ms/step (1 rank: {t1 / n:.3f} ms incl. serial part)")
-print(f"serial part S {s:.3f} ms/step ({100 * s / t1:.1f} %), exchange at 2 ranks {b['exchange_ms_per_step']:.3f} ms/step "
-      f"(incl. waiting), all-gather alone {b['allgather_us']:.1f} us, {b['bytes_per_exchange']:.0f} bytes")
-if w <= 0:
-    print("the 2-rank run was not faster than the station work allows: the machine was too loaded to separate "
-          "serial and station parts (see the load average)")
+print(f"per-station cost {c:.3f} ms/step; the rest of a step {s:.3f} ms ({100 * s / t1:.1f} % at 1 rank)")
+print(f"exchange at 2 ranks {b['exchange_ms_per_step']:.3f} ms/step (packing, all-gather, waiting for the other rank); "
+      f"the all-gather alone {b['allgather_us']:.1f} us for {b['bytes_per_exchange']:.0f} bytes")
+model2 = s + c * math.ceil(n / 2) + b["allgather_us"] / 1e3
+print(f"model at 2 ranks {model2:.2f} ms/step (measured {t2:.2f}): expected efficiency {t1 / (2 * model2):.3f}")
+for m in sorted({n, 128}):
+    tm = s + c * m  # one rank, m stations
+    for p in (16, 32, 64):
+        # A cluster network: ~2 us per all-gather stage (log2 p stages), ~5 GB/s per link.
+        x = 2e-3 * math.ceil(math.log2(p)) + m * 120 / 5e9 * 1e3
+        tp = s + c * math.ceil(m / p) + x
+        print(f"  on paper, {m} stations, {p} ranks: {tp:.3f} ms/step (all-gather {1e3 * x:.0f} us of {m * 120} bytes), "
+              f"speed-up {tm / tp:.1f}, efficiency {tm / (p * tp):.2f}")
 print(f"same final roll: {'yes' if a['final_roll'] == b['final_roll'] else 'NO'} ({a['final_roll']}, {b['final_roll']})")
 PY

@@ -7,5 +7,6 @@ if(SSFSRVM_MPI)
   add_library(ssfsrvm_parallel STATIC mpi_share.cpp)
   target_link_libraries(ssfsrvm_parallel PUBLIC ssfsrvm_solver MPI::MPI_CXX PRIVATE ssfsrvm_warnings)
   # Code that may use the MPI pieces tests this definition (app/cli/placement.cpp, main.cpp).
-  target_compile_definitions(ssfsrvm_parallel PUBLIC SSFSRVM_WITH_MPI=1)
+  # The MPI C API only: the deprecated C++ bindings of mpi.h do not compile warning-free.
+  target_compile_definitions(ssfsrvm_parallel PUBLIC SSFSRVM_WITH_MPI=1 OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
 endif()
