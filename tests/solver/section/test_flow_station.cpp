@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "solver/common/checkpoint.hpp"
 #include "solver/common/error.hpp"
 #include "solver/section/flow_station.hpp"
 
@@ -213,4 +214,62 @@ TEST(FlowStation, UnsupportedLoopsAreInputErrors) {
   // The viscous mode is refused until its loads are right (solver/section/README.md).
   s.viscous = true;
   EXPECT_THROW(makeFlowStation(s), ssfsrvm::InputError);
+}
+
+TEST(FlowStation, SavedAndRestoredIntoAFreshStationItContinuesBitForBit) {
+  StationSpec s;
+  s.flow = boxTank();
+  const Contour hull = rectangleSection(2.0, 1.0, 0.2, 0.6);
+  auto drive = [&](StationModel& st, int from, int to) {
+    for (int n = from; n < to; ++n) {
+      const double t = n * 0.05, dt = 0.05;
+      StepMotion m;
+      m.dt = dt;
+      m.start.x = Eigen::Vector3d(0, 0, 0.05 * std::sin(2.0 * t));
+      m.start.v = Eigen::Vector3d(0, 0, 0.1 * std::cos(2.0 * t));
+      m.end.x = Eigen::Vector3d(0, 0, 0.05 * std::sin(2.0 * (t + dt)));
+      m.end.v = Eigen::Vector3d(0, 0, 0.1 * std::cos(2.0 * (t + dt)));
+      st.setSection({hull}, cplx(0, -0.4));
+      (void)st.loads(t, m.start);
+      st.advance(t, dt, m);
+    }
+  };
+  auto a = makeFlowStation(s);
+  drive(*a, 0, 10);
+  ssfsrvm::CheckpointWriter w;
+  a->save(w);
+  auto b = makeFlowStation(s);
+  ssfsrvm::CheckpointReader r(w.bytes(), "mem");
+  b->restore(r);
+  EXPECT_TRUE(r.atEnd());
+  drive(*a, 10, 20);
+  drive(*b, 10, 20);
+  const StationView va = a->view(), vb = b->view();
+  ASSERT_EQ(va.surface.size(), vb.surface.size());
+  for (std::size_t i = 0; i < va.surface.size(); ++i) EXPECT_EQ(va.surface[i], vb.surface[i]) << i;
+  Kinematics k;
+  k.v = Eigen::Vector3d(0.01, 0, 0.02);
+  EXPECT_EQ(a->loads(1.0, k).rest, b->loads(1.0, k).rest);
+  // Another seed's checkpoint is refused, naming the source.
+  s.seed = 99;
+  auto c = makeFlowStation(s);
+  ssfsrvm::CheckpointReader r2(w.bytes(), "mem");
+  EXPECT_THROW(c->restore(r2), ssfsrvm::InputError);
+}
+
+TEST(FlowStation, ANonFiniteFreeSurfaceIsANumericalFaultWithASuggestion) {
+  StationSpec s;
+  s.flow = boxTank();
+  auto st = makeFlowStation(s);
+  st->setSection({rectangleSection(2.0, 1.0, 0.2, 0.6)}, cplx(0, -0.4));
+  StepMotion m;
+  m.dt = 0.05;
+  m.end.v = Eigen::Vector3d(NAN, 0, 0);  // a body velocity gone bad drives the surface to NaN
+  try {
+    st->advance(0, 0.05, m);
+    FAIL() << "no fault";
+  } catch (const ssfsrvm::NumericalFault& f) {
+    EXPECT_NE(std::string(f.what()).find("non-finite free surface (eta or phi) at y = "), std::string::npos) << f.what();
+    EXPECT_NE(f.suggestion().find("reduce numerics.dt"), std::string::npos);
+  }
 }
