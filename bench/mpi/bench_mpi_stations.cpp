@@ -3,7 +3,8 @@
 // station share; rank 0 prints one JSON line. bench/mpi/strong_scaling.sh runs it at 1 and 2 ranks
 // and prints the ratio; bench/README.md has the figures and the estimate for 16-64 ranks.
 //   mpirun -np P bench_mpi_stations [--stations N] [--steps K] [--speed U] [--panels M]
-// Keys: ranks, threads, stations, steps, seconds, step_ms (mean), step_ms_median, exchange_ms_per_step (inside the share's
+// Keys: ranks, threads, stations, steps, seconds, step_ms (mean), step_ms_median, cpu_ms_per_step (the
+// busiest rank's CPU time per step), exchange_ms_per_step (inside the share's
 // exchange: packing, the all-gather and the wait for the slowest rank), allgather_us (the same
 // all-gather alone, repeated, median: the pure communication), bytes_per_exchange, final_roll (hex float:
 // the same for every rank count).
@@ -11,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <mpi.h>
 #include <omp.h>
 #include <string>
@@ -20,6 +22,14 @@
 #include "solver/parallel/mpi_share.hpp"
 
 namespace {
+
+// CPU time of this process: on a machine shared with other work, the wall time of a rank includes
+// the time the scheduler gave to others; its CPU time does not (but includes MPI's busy waiting).
+double cpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 double median_of(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -57,6 +67,7 @@ int main(int argc, char** argv) {
   const double ex0 = share ? share->stats().seconds : 0;
   // Per-step times too: their median resists a machine loaded by other work better than the total.
   std::vector<double> per_step;
+  const double cpu0 = cpuSeconds();
   const auto t0 = std::chrono::steady_clock::now();
   for (int k = 0; k < steps; ++k) {
     const auto a = std::chrono::steady_clock::now();
@@ -64,6 +75,7 @@ int main(int argc, char** argv) {
     per_step.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count());
   }
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  double cpu = cpuSeconds() - cpu0;
   double median = median_of(per_step);
   double exchange = share ? share->stats().seconds - ex0 : 0;
   const double bytes = share ? share->stats().bytes_last : 0;
@@ -71,6 +83,7 @@ int main(int argc, char** argv) {
     MPI_Allreduce(MPI_IN_PLACE, &seconds, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
     MPI_Allreduce(MPI_IN_PLACE, &exchange, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
     MPI_Allreduce(MPI_IN_PLACE, &median, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, &cpu, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   }
   // The all-gather alone, the same sizes as the exchange (15 doubles per plane, planes id % ranks).
   double allgather_us = 0;
@@ -97,9 +110,9 @@ int main(int argc, char** argv) {
   const double roll = s.trace[s.trace.size() - 1].position[2];
   if (rank == 0)
     std::printf("{\"ranks\": %d, \"threads\": %d, \"stations\": %d, \"speed\": %g, \"steps\": %d, \"seconds\": %.4f, "
-                "\"step_ms\": %.3f, \"step_ms_median\": %.3f, \"exchange_ms_per_step\": %.4f, \"allgather_us\": %.2f, \"bytes_per_exchange\": %.0f, "
+                "\"step_ms\": %.3f, \"step_ms_median\": %.3f, \"cpu_ms_per_step\": %.3f, \"exchange_ms_per_step\": %.4f, \"allgather_us\": %.2f, \"bytes_per_exchange\": %.0f, "
                 "\"final_roll\": \"%a\"}\n",
-                ranks, omp_get_max_threads(), stations, speed, steps, seconds, 1e3 * seconds / steps, 1e3 * median,
+                ranks, omp_get_max_threads(), stations, speed, steps, seconds, 1e3 * seconds / steps, 1e3 * median, 1e3 * cpu / steps,
                 1e3 * exchange / steps, allgather_us, bytes, roll);
   return 0;
 }

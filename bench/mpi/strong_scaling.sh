@@ -36,6 +36,9 @@ c = (t1 - tf) / (n - nf)
 s = max(0.0, tf - nf * c)  # noise can make the estimate negative: it is small either way
 print(f"stations {n}, {a['steps']} steps: 1 rank {t1:.2f} ms/step, 2 ranks {t2:.2f} ms/step")
 print(f"speed-up {t1 / t2:.3f}, parallel efficiency {t1 / (2 * t2):.3f}")
+c1, c2 = a["cpu_ms_per_step"], b["cpu_ms_per_step"]
+print(f"CPU time per step (busiest rank): 1 rank {c1:.2f} ms, 2 ranks {c2:.2f} ms: CPU-time efficiency {c1 / (2 * c2):.3f} "
+      "(the split of the work, without the time other processes took from the ranks)")
 print(f"per-station cost {c:.3f} ms/step; the rest of a step {s:.3f} ms ({100 * s / t1:.1f} % at 1 rank)")
 print(f"exchange at 2 ranks {b['exchange_ms_per_step']:.3f} ms/step (packing, all-gather, waiting for the other rank); "
       f"the all-gather alone {b['allgather_us']:.1f} us for {b['bytes_per_exchange']:.0f} bytes")
