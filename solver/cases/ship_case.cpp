@@ -328,11 +328,7 @@ public:
       if (const auto* f = dynamic_cast<const NumericalFault*>(&e))
         fault_ = {{"what", f->problem()}, {"plane", f->plane()},          {"step", f->step()},
                   {"t_s", f->time()},     {"suggestion", f->suggestion()}};
-      try {
-        writeCheckpoint();
-      } catch (const std::exception& w) {
-        warnings_.push_back(std::string("no checkpoint of the last good step: ") + w.what());
-      }
+      writeCheckpoint();
       writeSummary("failed");
       throw;
     }
@@ -457,8 +453,19 @@ private:
     }
   }
 
-  // out_/checkpoint.bin: the parameters, the trace so far, then the driver of the last good step.
+  // out_/checkpoint.bin: the parameters, the trace so far, then the driver of the last good step. A
+  // checkpoint that cannot be written (disk full) is a warning: the run and its trace go on.
   void writeCheckpoint() {
+    try {
+      writeCheckpointNow();
+    } catch (const std::exception& e) {
+      if (!checkpoint_warned_) std::cerr << "ssfsrvm: warning: " << e.what() << "\n";
+      if (!checkpoint_warned_) warnings_.push_back(e.what());
+      checkpoint_warned_ = true;
+    }
+  }
+
+  void writeCheckpointNow() {
     if (!checkpoints_ || good_.empty()) return;
     const auto t0 = std::chrono::steady_clock::now();
     CheckpointWriter w;
@@ -621,7 +628,7 @@ private:
   double mass_ = 0, gm_ = 0, kxx_ = 0, kyy_ = 0;
   Eigen::Vector2d equilibrium_ = Eigen::Vector2d::Zero();
   nlohmann::json tank_, fault_, checkpoint_, resumed_;
-  bool checkpoints_ = false;
+  bool checkpoints_ = false, checkpoint_warned_ = false;
   CheckpointWriter good_;  // the driver after the last completed step
   long good_step_ = 0, checkpoint_steps_ = 0, first_step_ = 0;
   double good_t_ = 0, wall_before_ = 0;  // wall time of the runs before a resume

@@ -5,7 +5,9 @@
 // step above the free-surface stability limit is refused up front with the limit in the message.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <iostream>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -118,6 +120,17 @@ void expectBitwiseResume(const ShipModel& model, const DriverSpec& s, const Stat
     EXPECT_TRUE(sample(d) == ref[static_cast<std::size_t>(k)]);
   }
   if (bytes) *bytes = w.bytes().size();
+  {
+    // What a ShipRun pays per step to keep the last good state (printed, not asserted).
+    ShipDriver d(model, s, factory);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < 10; ++i) {
+      CheckpointWriter x;
+      d.save(x);
+    }
+    std::cout << "driver save: " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / 10 * 1e3
+              << " ms for " << d.stations().size() << " stations\n";
+  }
   ShipDriver d(model, s, factory);
   CheckpointReader r(w.bytes(), "test");
   d.restore(r);
