@@ -265,6 +265,7 @@ PlotFrame drawSectionFlow(ImDrawList* dl, ImVec2 pmin, ImVec2 pmax, const Sectio
   if (fig.surface.size() >= 2) {
     std::vector<ImVec2> pts;
     for (const auto& p : fig.surface) pts.emplace_back(f.sx(p[0]), f.sy(p[1]));
+    pts = simplifyPolyline(pts);
     dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(24, 96, 214, 255), 0, std::max(1.f, 1.8f * s));
   }
   const ImU32 bodyFill = IM_COL32(176, 182, 192, 255);

@@ -316,6 +316,22 @@ void FigureRenderer::drawBackdrop(int fbWidth, int fbHeight, bool gradient) {
   scene_.drawBackground(fbWidth, fbHeight, kBackgroundTop, kBackgroundBottom, gradient);
 }
 
+Rgba FigureRenderer::backdropColour() { return kBackgroundBottom; }
+
+void FigureRenderer::fillRect(const RectF& a, Rgba colour, int fbWidth, int fbHeight) {
+  if (fbWidth <= 0 || fbHeight <= 0 || a.w <= 0.f || a.h <= 0.f) return;
+  const ImGuiIO& io = ImGui::GetIO();
+  const float fx = static_cast<float>(fbWidth) / (io.DisplaySize.x > 0.f ? io.DisplaySize.x : static_cast<float>(fbWidth));
+  const float fy = static_cast<float>(fbHeight) / (io.DisplaySize.y > 0.f ? io.DisplaySize.y : static_cast<float>(fbHeight));
+  const int x0 = static_cast<int>(std::lround(a.x * fx)), x1 = static_cast<int>(std::lround((a.x + a.w) * fx));
+  const int top = static_cast<int>(std::lround(a.y * fy)), bottom = static_cast<int>(std::lround((a.y + a.h) * fy));
+  gl_.Enable(GL_SCISSOR_TEST);
+  gl_.Scissor(x0, fbHeight - bottom, x1 - x0, bottom - top);
+  gl_.ClearColor(colour.r, colour.g, colour.b, 1.f);
+  gl_.Clear(GL_COLOR_BUFFER_BIT);
+  gl_.Disable(GL_SCISSOR_TEST);
+}
+
 void FigureRenderer::drawView3d(const HullFigure& figure, const ViewState& view, const RectF& a, int fbWidth,
                                 int fbHeight) {
   if (fbWidth <= 0 || fbHeight <= 0 || a.w <= 0.f || a.h <= 0.f) return;

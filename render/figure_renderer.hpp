@@ -63,6 +63,12 @@ class FigureRenderer {
   /// caption inside `area` (display units). Call inside an ImGui frame.
   void drawBackdrop(int fbWidth, int fbHeight, bool gradient = true);
   void drawView3d(const HullFigure& figure, const ViewState& view, const RectF& area, int fbWidth, int fbHeight);
+  /// Fills `area` (display units) with an opaque colour by a scissored clear: for panels whose
+  /// background would otherwise be a blended, textured ImGui quad per pixel. A software
+  /// rasteriser (llvmpipe) clears at a fraction of that cost; call after drawBackdrop.
+  void fillRect(const RectF& area, Rgba colour, int fbWidth, int fbHeight);
+  /// The colour drawBackdrop(.., gradient = false) clears to.
+  [[nodiscard]] static Rgba backdropColour();
 
   /// The camera used by the last draw (after auto-fit) and the layout it used; the workbench
   /// uses them to turn mouse input into camera motion.

@@ -28,8 +28,53 @@ std::string formatValue(double v) {
   return buf;
 }
 
-void polyline(ImDrawList* dl, const std::vector<ImVec2>& pts, ImU32 col, float width, bool dashed, float s) {
-  if (pts.size() < 2) return;
+// The points of a polyline that matter on screen: Douglas-Peucker with a tolerance of `tol`
+// display units (a quarter pixel), so a smooth curve sampled several times per pixel becomes a
+// few dozen segments. Every segment is several triangles (anti-aliased lines), and a software
+// rasteriser pays per triangle; the drawn line moves by less than `tol`.
+std::vector<ImVec2> simplified(const std::vector<ImVec2>& pts, float tol) {  // see simplifyPolyline
+  const std::size_t n = pts.size();
+  if (n < 3) return pts;
+  std::vector<char> keep(n, 0);
+  keep[0] = keep[n - 1] = 1;
+  std::vector<std::pair<std::size_t, std::size_t>> stack{{0, n - 1}};
+  const float tol2 = tol * tol;
+  while (!stack.empty()) {
+    const auto [a, b] = stack.back();
+    stack.pop_back();
+    if (b <= a + 1) continue;
+    const ImVec2 p = pts[a], q = pts[b];
+    const float dx = q.x - p.x, dy = q.y - p.y, len2 = dx * dx + dy * dy;
+    float worst = -1.f;
+    std::size_t at = a;
+    for (std::size_t i = a + 1; i < b; ++i) {
+      const float ex = pts[i].x - p.x, ey = pts[i].y - p.y;
+      float d2 = 0.f;
+      if (len2 > 0.f) {
+        // Distance to the segment (not the infinite line): a curve that turns back is kept.
+        const float t = std::clamp((ex * dx + ey * dy) / len2, 0.f, 1.f);
+        const float fx = ex - t * dx, fy = ey - t * dy;
+        d2 = fx * fx + fy * fy;
+      } else {
+        d2 = ex * ex + ey * ey;
+      }
+      if (d2 > worst) worst = d2, at = i;
+    }
+    if (worst > tol2) {
+      keep[at] = 1;
+      stack.emplace_back(a, at);
+      stack.emplace_back(at, b);
+    }
+  }
+  std::vector<ImVec2> out;
+  for (std::size_t i = 0; i < n; ++i)
+    if (keep[i] != 0) out.push_back(pts[i]);
+  return out;
+}
+
+void polyline(ImDrawList* dl, const std::vector<ImVec2>& raw, ImU32 col, float width, bool dashed, float s) {
+  if (raw.size() < 2) return;
+  const std::vector<ImVec2> pts = simplified(raw, 0.25f);
   if (!dashed) {
     dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), col, 0, width);
     return;
@@ -386,5 +431,7 @@ bool plotWidget(const char* id, ImVec2 size, const LinePlot& plot, PlotAxisView&
   }
   return changed;
 }
+
+std::vector<ImVec2> simplifyPolyline(const std::vector<ImVec2>& pts, float tolerance) { return simplified(pts, tolerance); }
 
 }  // namespace ssfsrvm::render

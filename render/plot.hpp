@@ -84,6 +84,11 @@ PlotFrame drawLinePlot(ImDrawList* dl, ImVec2 pmin, ImVec2 pmax, const LinePlot&
 bool plotWidget(const char* id, ImVec2 size, const LinePlot& plot, PlotAxisView& x, PlotAxisView& y,
                 const UiFonts& fonts);
 
+/// The vertices of a polyline (display units) that keep it within `tolerance` of the original
+/// (Douglas-Peucker; first and last kept). The plots draw their curves through it: each segment
+/// of an anti-aliased line is several triangles, which a software rasteriser pays for.
+std::vector<ImVec2> simplifyPolyline(const std::vector<ImVec2>& pts, float tolerance = 0.25f);
+
 /// Linear interpolation of a series at x (NaN outside its range).
 float seriesValueAt(const PlotSeries& s, double x);
 
