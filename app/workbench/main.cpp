@@ -4,6 +4,7 @@
 // shows the hull view alone (as `ssfsrvm render` draws it).
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "app/cli/hull_figure.hpp"
@@ -11,6 +12,7 @@
 #include "app/workbench/run_case.hpp"
 #include "app/workbench/run_workbench.hpp"
 #include "app/workbench/workbench.hpp"
+#include "app/workbench/workbench_ui.hpp"
 #include "render/demo_figure.hpp"
 #include "solver/common/error.hpp"
 
@@ -55,6 +57,9 @@ int main(int argc, char** argv) {
   cli.add_option("--overlay", win.overlay_csv, "Experiment CSV for the roll plot (time and phi [rad] or roll_deg)");
   cli.add_option("--tab", win.open_tab, "Bottom-left panel to show first: case (every parameter) or hull")
       ->check(CLI::IsMember({"case", "hull"}));
+  cli.add_option("--results-tab", win.results_tab, "Results panel's tab to show first: damping, zeta or pmm")
+      ->check(CLI::IsMember({"damping", "zeta", "pmm"}));
+  cli.add_option("--pmm", win.pmm_csv, "PMM record (CSV: t, Y, N, heave, pitch) for the results panel's PMM tab");
   cli.add_option("--browse", win.browse_dir, "Open the hull panel's file browser in this directory");
   cli.add_option("--export-dir", win.export_dir, "Directory for the PNG and CSV export buttons");
   cli.add_option("--ui-scale", uiScale, "UI scale (default: the monitor's; --headless: 1)");
@@ -114,6 +119,8 @@ int main(int argc, char** argv) {
       headless.station_x_offset = xOffset;
       headless.open_tab = win.open_tab;
       headless.browse_dir = win.browse_dir;
+      headless.results_tab = win.results_tab;
+      headless.pmm_csv = win.pmm_csv;
       headless.case_path = casePath.empty() ? std::string("case.toml") : casePath;
       return workbench::runHeadless(std::move(figure), *runCase, headless);
     }
@@ -124,7 +131,15 @@ int main(int argc, char** argv) {
     win.ui_scale = uiScale;
     win.station_x_offset = xOffset;
     win.case_path = casePath.empty() ? std::string("case.toml") : casePath;
-    return workbench::runWorkbenchWindow(std::move(figure), *runCase, win);
+    const int rc = workbench::runWorkbenchWindow(std::move(figure), *runCase, win);
+    if (workbench::backgroundJobsRunning() > 0) {
+      // The window closed during a hull rebuild: leave now instead of waiting for a mesh nobody
+      // will see (nothing is written by that job; streams are flushed first).
+      std::fflush(stdout);
+      std::fflush(stderr);
+      std::_Exit(rc);
+    }
+    return rc;
   } catch (const CLI::ParseError& e) {
     return cli.exit(e);
   } catch (const InputError& e) {

@@ -1,6 +1,7 @@
 #include "app/workbench/results.hpp"
 
 #include "app/cli/hull_options.hpp"
+#include "app/workbench/pmm_panel.hpp"
 #include "solver/cases/hull_report.hpp"
 #include "solver/common/error.hpp"
 
@@ -186,7 +187,7 @@ render::PlotSeries predictedRollSeries(const ResultsView& v) {
   return s;
 }
 
-void drawResultsContents(const ResultsView& v, const render::UiFonts& fonts) {
+void drawResultsContents(const ResultsView& v, const render::UiFonts& fonts, PmmPanel* pmm, const std::string& select) {
   const float s = fonts.scale;
   // Dense rows: both tables fit the panel at 1280x800 without scrolling.
   ImGui::PushStyleVar(ImGuiStyleVar_CellPadding, ImVec2(4.f * s, 0.f));
@@ -216,7 +217,8 @@ void drawResultsContents(const ResultsView& v, const render::UiFonts& fonts) {
     ImGui::EndTable();
   };
   if (ImGui::BeginTabBar("resultstabs")) {
-    if (ImGui::BeginTabItem("Damping")) {
+    auto pick = [&select](const char* name) { return select == name ? ImGuiTabItemFlags_SetSelected : 0; };
+    if (ImGui::BeginTabItem("Damping", nullptr, pick("damping"))) {
       const bool exp = v.experiment.has_value() || !v.experiment_status.empty();
       table("decay", "roll decay", "simulated", "Ikeda", decayRows(v), exp ? "measured" : nullptr);
       if (!v.experiment_status.empty()) ImGui::TextDisabled("experiment: %s", v.experiment_status.c_str());
@@ -230,7 +232,7 @@ void drawResultsContents(const ResultsView& v, const render::UiFonts& fonts) {
       table("ikeda", "Ikeda component", "B44 [N m s]", "B_hat", ikedaRows(v));
       ImGui::EndTabItem();
     }
-    if (ImGui::BeginTabItem("zeta vs amplitude")) {
+    if (ImGui::BeginTabItem("zeta vs amplitude", nullptr, pick("zeta"))) {
       const ImVec2 p0 = ImGui::GetCursorScreenPos();
       const ImVec2 avail = ImGui::GetContentRegionAvail();
       const ImVec2 p1(p0.x + std::max(60.f, avail.x), p0.y + std::max(60.f, avail.y));
@@ -242,6 +244,10 @@ void drawResultsContents(const ResultsView& v, const render::UiFonts& fonts) {
       else
         render::drawLinePlot(dl, p0, p1, plot, x, y, fonts);
       ImGui::Dummy(ImVec2(p1.x - p0.x, p1.y - p0.y));
+      ImGui::EndTabItem();
+    }
+    if (pmm != nullptr && ImGui::BeginTabItem("PMM", nullptr, pick("pmm"))) {
+      pmm->draw(fonts);
       ImGui::EndTabItem();
     }
     ImGui::EndTabBar();

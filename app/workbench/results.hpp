@@ -82,8 +82,11 @@ render::LinePlot zetaPlot(const ResultsView& v);
 /// The predicted decay as a roll series (deg) for the traces panel; empty without an estimate.
 render::PlotSeries predictedRollSeries(const ResultsView& v);
 
-/// Draws the panel's contents at the cursor of the current ImGui window.
-void drawResultsContents(const ResultsView& v, const render::UiFonts& fonts);
+class PmmPanel;
+/// Draws the panel's contents at the cursor of the current ImGui window; with `pmm`, a PMM tab
+/// too. `select` names a tab to bring to the front this frame ("damping", "zeta", "pmm").
+void drawResultsContents(const ResultsView& v, const render::UiFonts& fonts, PmmPanel* pmm = nullptr,
+                         const std::string& select = {});
 
 class ResultsModel {
  public:

@@ -20,7 +20,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <thread>
+#include <variant>
 #include <vector>
 
 #include <sys/resource.h>
@@ -85,6 +88,8 @@ int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindo
     ui.station_x_offset = o.station_x_offset;
     ui.open_tab = o.open_tab;
     ui.browse_dir = o.browse_dir;
+    ui.results_tab = o.results_tab;
+    if (!o.pmm_csv.empty()) ui.pmm().load(o.pmm_csv);
     if (!o.overlay_csv.empty()) {
       try {
         ui.setOverlay(loadTraceCsv(o.overlay_csv));
@@ -96,9 +101,30 @@ int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindo
     }
     auto startRun = [&] {
       try {
-        runner.start(runCase.makeRun({}));
+        // The window draws while the run steps: a case that leaves the thread count to OpenMP
+        // (numerics.threads = 0, all cores) runs on cores - 1 here, so that one core stays for
+        // the GUI thread and the GL rasteriser (llvmpipe on machines without a GPU). The table
+        // keeps 0: the case saved from the panel still means "all cores" elsewhere.
+        cases::Param* threads = o.gui_threads ? runCase.table().find("numerics.threads") : nullptr;
+        int* count = threads != nullptr ? std::get_if<int*>(&threads->target) != nullptr ? *std::get_if<int*>(&threads->target) : nullptr : nullptr;
+        const int cores = static_cast<int>(std::thread::hardware_concurrency());
+        std::string note;
+        if (count != nullptr && *count == 0 && cores > 1) {
+          *count = cores - 1;
+          note = "numerics.threads = 0: the run uses " + std::to_string(cores - 1) + " of " + std::to_string(cores) +
+                 " cores, one is left for drawing";
+        }
+        std::unique_ptr<cases::Simulation<cases::RunSnapshot>> sim;
+        try {
+          sim = runCase.makeRun({});
+        } catch (...) {
+          if (!note.empty()) *count = 0;
+          throw;
+        }
+        if (!note.empty()) *count = 0;
+        runner.start(std::move(sim));
         ui.results().setCase(runCase.resultsCase());
-        ui.setMessage("");
+        ui.setMessage(note);
       } catch (const std::exception& e) {
         ui.setMessage(std::string("cannot start: ") + e.what());
       }
@@ -106,6 +132,10 @@ int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindo
     if (o.autostart || o.bench_frames > 0) startRun();
 
     std::vector<double> frameMs;
+    // --bench-ui: where a frame's time goes. Submit: the ImGui draw lists handed to GL; swap:
+    // glfwSwapBuffers, which waits for the rasteriser (llvmpipe works behind the calls) and the
+    // copy to the X server. The rest of the frame is the GUI thread building the panels.
+    std::vector<double> phaseSubmit, phaseSwap, vertices;
     // Process CPU time over the measured frames: on a loaded machine wall-clock frame times
     // grow with the load, the work per frame (GUI thread + llvmpipe's threads) does not.
     auto cpuSeconds = [] {
@@ -138,7 +168,12 @@ int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindo
       const RunStatus st{runner.state(), runner.error()};
       UiRequests req = ui.draw(snap, st, fbW, fbH);
       ImGui::Render();
+      const auto s0 = Clock::now();
       imguiRenderer.render(ImGui::GetDrawData());
+      if (o.bench_frames > 0) {
+        phaseSubmit.push_back(std::chrono::duration<double, std::milli>(Clock::now() - s0).count());
+        vertices.push_back(static_cast<double>(ImGui::GetDrawData()->TotalVtxCount));
+      }
       return req;
     };
     const float fbScale = [&] {
@@ -191,7 +226,9 @@ int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindo
         render::writePng(render::readFramebufferRgba(gl, fbW, fbH), o.screenshot_path);
         shotTaken = true;
       }
+      const auto sw0 = Clock::now();
       glfwSwapBuffers(glfw.window);
+      if (o.bench_frames > 0) phaseSwap.push_back(std::chrono::duration<double, std::milli>(Clock::now() - sw0).count());
       // Commands go to the worker between its steps; stop does not wait for the step under way.
       if (req.start) startRun();
       if (req.pause) runner.pause();
@@ -211,6 +248,13 @@ int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindo
                       fbW, fbH, v.size(), runner.steps(), state == cases::RunState::Running ? "running" : "ended",
                       percentile(v, 50), percentile(v, 95), percentile(v, 99), *std::max_element(v.begin(), v.end()),
                       guiMs, cpuMs);
+          auto tail = [](const std::vector<double>& a, std::size_t n) {
+            return std::vector<double>(a.end() - static_cast<std::ptrdiff_t>(std::min(n, a.size())), a.end());
+          };
+          const std::vector<double> sub = tail(phaseSubmit, v.size()), swp = tail(phaseSwap, v.size()), vtx = tail(vertices, v.size());
+          std::printf("bench-ui phases: submit p50 %.2f ms, swap (rasteriser + present) p50 %.2f ms p95 %.2f ms, "
+                      "%.0f ImGui vertices per frame (p50)\n",
+                      percentile(sub, 50), percentile(swp, 50), percentile(swp, 95), percentile(vtx, 50));
           break;
         }
       }
@@ -248,6 +292,8 @@ int runHeadless(render::HullFigure hull, RunCase& runCase, const HeadlessOptions
   ui.station_x_offset = o.station_x_offset;
   ui.open_tab = o.open_tab;
   ui.browse_dir = o.browse_dir;
+  ui.results_tab = o.results_tab;
+  if (!o.pmm_csv.empty()) ui.pmm().load(o.pmm_csv);
   if (!o.overlay_csv.empty()) {
     ui.setOverlay(loadTraceCsv(o.overlay_csv));
     ui.overlay_path = o.overlay_csv;

@@ -24,6 +24,9 @@ struct RunWindowOptions {
   double station_x_offset = 0;  // WorkbenchUi::station_x_offset
   std::string open_tab;         // WorkbenchUi::open_tab
   std::string browse_dir;       // WorkbenchUi::browse_dir
+  std::string results_tab;      // WorkbenchUi::results_tab
+  std::string pmm_csv;          // PMM record analysed in the results panel's PMM tab at start
+  bool gui_threads = true;      // a case at numerics.threads = 0 runs on cores - 1 threads (see runWorkbenchWindow)
 };
 
 int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindowOptions& options);
@@ -38,6 +41,7 @@ struct HeadlessOptions {
   std::string case_path;
   double station_x_offset = 0;
   std::string open_tab, browse_dir;
+  std::string results_tab, pmm_csv;
 };
 
 int runHeadless(render::HullFigure hull, RunCase& runCase, const HeadlessOptions& options);

@@ -10,9 +10,15 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <atomic>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <thread>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <numbers>
@@ -331,6 +337,20 @@ UiRequests WorkbenchUi::draw(const std::shared_ptr<const cases::RunSnapshot>& sh
   }
   pollHullPreview();
   figureRenderer_.drawBackdrop(fbWidth, fbHeight, false);  // the panels cover the frame
+  // The panels' backgrounds are cleared here rather than drawn by ImGui: in software GL (llvmpipe)
+  // a blended, textured quad over most of the window was the largest part of every frame. Their
+  // colour is the style's window background over the backdrop, as ImGui would have blended it;
+  // the panels then draw with a transparent background (and square corners, which a clear makes).
+  {
+    const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+    const render::Rgba under = render::FigureRenderer::backdropColour();
+    const render::Rgba c{bg.x * bg.w + under.r * (1.f - bg.w), bg.y * bg.w + under.g * (1.f - bg.w),
+                         bg.z * bg.w + under.b * (1.f - bg.w), 1.f};
+    for (const render::RectF* p : {&rects_.run, &rects_.kase, &rects_.section, &rects_.traces, &rects_.results})
+      figureRenderer_.fillRect(*p, c, fbWidth, fbHeight);
+  }
+  ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0, 0, 0, 0));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.f);
   drawHullPanel(snap, fbWidth, fbHeight);
   drawRunPanel(snap, status, req);
   drawCasePanel(status);
@@ -338,6 +358,8 @@ UiRequests WorkbenchUi::draw(const std::shared_ptr<const cases::RunSnapshot>& sh
   results_.update(snap);  // cheap per frame: re-analyses by cycles, polls the Ikeda job
   drawTracesPanel(snap);
   drawResultsPanel();
+  ImGui::PopStyleVar();
+  ImGui::PopStyleColor();
   return req;
 }
 
@@ -520,6 +542,19 @@ std::vector<DirEntry> listDirectory(const std::filesystem::path& dir) {
   return out;
 }
 
+namespace {
+std::atomic<int> runningJobs{0};
+}  // namespace
+
+int backgroundJobsRunning() { return runningJobs.load(); }
+
+struct WorkbenchUi::PreviewJob {
+  std::mutex m;
+  bool done = false;
+  std::optional<render::HullFigure> figure;
+  std::string error;
+};
+
 std::string WorkbenchUi::hullSignature() {
   std::string sig;
   if (case_ == nullptr) return sig;
@@ -530,9 +565,19 @@ std::string WorkbenchUi::hullSignature() {
 
 void WorkbenchUi::pollHullPreview() {
   if (case_ == nullptr) return;
-  if (preview_.valid() && preview_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+  std::optional<render::HullFigure> ready;
+  std::string failed;
+  bool done = false;
+  if (preview_ != nullptr) {
+    const std::lock_guard<std::mutex> lock(preview_->m);
+    done = preview_->done;
+    if (done) ready = std::move(preview_->figure), failed = preview_->error;
+  }
+  if (done) {
+    preview_.reset();
     try {
-      render::HullFigure f = preview_.get();
+      if (!ready) throw std::runtime_error(failed);
+      render::HullFigure f = std::move(*ready);
       f.revision = ++hullRevision_;
       baseHull_ = std::move(f);
       hull_ = baseHull_;
@@ -544,7 +589,7 @@ void WorkbenchUi::pollHullPreview() {
   }
   const std::string sig = hullSignature();
   if (previewSig_.empty()) previewSig_ = sig;  // the figure given at start shows the case as it is
-  if (sig != previewSig_ && !preview_.valid()) {
+  if (sig != previewSig_ && preview_ == nullptr) {
     // Wait until the edit settles (typing a number changes it per key), then rebuild off the GUI thread.
     if (sig != pendingSig_) pendingSig_ = sig, pendingSince_ = ImGui::GetTime();
     if (ImGui::GetTime() - pendingSince_ < 0.3) return;
@@ -558,7 +603,26 @@ void WorkbenchUi::pollHullPreview() {
     if (const cases::Param* p = case_->table().find("stations.spacing"))
       if (auto* v = std::get_if<std::string*>(&p->target)) spacing = **v;
     previewSig_ = sig;
-    preview_ = std::async(std::launch::async, [h, c, stations, spacing] { return previewHullFigure(h, c, stations, spacing); });
+    auto job = std::make_shared<PreviewJob>();
+    preview_ = job;
+    ++runningJobs;
+    std::thread([job, h, c, stations, spacing]() mutable {
+      std::optional<render::HullFigure> f;
+      std::string error;
+      try {
+        f = previewHullFigure(h, c, stations, spacing);
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+      {
+        const std::lock_guard<std::mutex> lock(job->m);
+        job->figure = std::move(f);
+        job->error = error.empty() && !job->figure ? "preview failed" : error;
+        job->done = true;
+      }
+      job.reset();    // the figure goes with the last owner (here when the window has closed)
+      --runningJobs;  // after this only the lambda's copies of the inputs are freed
+    }).detach();
   }
 }
 
@@ -648,7 +712,7 @@ void WorkbenchUi::drawHullEditor(cases::ParamTable& table, bool locked) {
   }
   ImGui::EndDisabled();
   if (!previewError_.empty()) ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1.f), "preview: %s", previewError_.c_str());
-  else if (preview_.valid()) ImGui::TextDisabled("updating the 3-D view ...");
+  else if (preview_ != nullptr) ImGui::TextDisabled("updating the 3-D view ...");
   else ImGui::TextDisabled("edits show in the 3-D view; Start runs them");
 }
 
@@ -814,9 +878,10 @@ void WorkbenchUi::drawTracesPanel(const cases::RunSnapshot* snap) {
 
 void WorkbenchUi::drawResultsPanel() {
   placeWindow(rects_.results);
-  if (ImGui::Begin("Results  \xC2\xB7  roll damping###Results", nullptr, kPanel | ImGuiWindowFlags_NoScrollbar)) {
+  if (ImGui::Begin("Results  \xC2\xB7  roll damping, PMM###Results", nullptr, kPanel | ImGuiWindowFlags_NoScrollbar)) {
     ImGui::Checkbox("Ikeda decay in the roll plot", &showPrediction_);
-    drawResultsContents(results_.view(), fonts_);
+    drawResultsContents(results_.view(), fonts_, &pmm_, results_tab);
+    if (!results_tab.empty() && ++resultsTabFrames_ >= 2) results_tab.clear();
   }
   ImGui::End();
 }

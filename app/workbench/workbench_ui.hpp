@@ -6,6 +6,7 @@
 // RunSnapshot it is handed and never touches the simulation; what the user asks for comes
 // back as UiRequests for the caller to apply (through the Runner in the window).
 #include "app/workbench/camera_controller.hpp"
+#include "app/workbench/pmm_panel.hpp"
 #include "app/workbench/results.hpp"
 #include "app/workbench/run_case.hpp"
 #include "render/contour.hpp"
@@ -73,6 +74,10 @@ std::vector<DirEntry> listDirectory(const std::filesystem::path& dir);
 render::HullFigure previewHullFigure(const cases::HullSource& hull, const cases::ConditionInput& condition, int stations,
                                      const std::string& spacing);
 
+/// Hull rebuilds still running on detached threads. The program may end while one runs (then it
+/// leaves with std::_Exit rather than waiting for a mesh it will never show).
+int backgroundJobsRunning();
+
 class WorkbenchUi {
  public:
   /// Needs a current GL context; `gl` must outlive the UI. `runCase` may be null (no case panel).
@@ -87,8 +92,10 @@ class WorkbenchUi {
   [[nodiscard]] const PanelRects& rects() const { return rects_; }
   /// The results panel's model: call setCase when a run of a case starts.
   ResultsModel& results() { return results_; }
+  /// The results panel's PMM tab.
+  PmmPanel& pmm() { return pmm_; }
   /// A background job (Ikeda estimate, hull preview) is under way.
-  [[nodiscard]] bool busy() const { return results_.busy() || preview_.valid(); }
+  [[nodiscard]] bool busy() const { return results_.busy() || preview_ != nullptr; }
   /// The experiment for the roll plot, shifted so its largest heel is at t = 0.
   void setOverlay(TraceOverlay overlay);
   void setMessage(std::string m) { message_ = std::move(m); }
@@ -103,6 +110,8 @@ class WorkbenchUi {
   double station_x_offset = 0;
   /// "hull" or "case": the bottom-left panel's tab to show first; "" leaves it to the user.
   std::string open_tab;
+  /// "damping", "zeta" or "pmm": the results panel's tab to show first; "" leaves it to the user.
+  std::string results_tab;
   /// Non-empty: the hull panel's file browser opens listing this directory.
   std::string browse_dir;
   /// Experiment CSV path shown in the traces panel.
@@ -152,12 +161,15 @@ class WorkbenchUi {
   int openTabFrames_ = 0;
   std::string browseDir_;
   std::vector<DirEntry> browseList_;
-  std::future<render::HullFigure> preview_;
+  struct PreviewJob;  // a hull rebuild on a detached thread: closing the window does not wait for it
+  std::shared_ptr<PreviewJob> preview_;
   std::string previewSig_, pendingSig_, previewError_;
   double pendingSince_ = 0;
   std::uint64_t hullRevision_ = 1000;
   // Results.
   ResultsModel results_;
+  PmmPanel pmm_;
+  int resultsTabFrames_ = 0;
   bool showPrediction_ = true;
   // Traces.
   render::PlotAxisView time_;

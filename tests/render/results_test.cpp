@@ -2,6 +2,8 @@
 // the case's hull) on fixed inputs; the decay is re-analysed by cycles, not per frame; and the
 // panel drawn off screen from fixed data matches its reference image.
 #include "app/workbench/results.hpp"
+#include "app/workbench/pmm_panel.hpp"
+#include "solver/analysis/csv.hpp"
 #include "app/workbench/run_case.hpp"
 #include "app/workbench/synthetic_run.hpp"
 #include "app/workbench/workbench_ui.hpp"
@@ -307,4 +309,140 @@ TEST(ResultsImage, ZetaAgainstAmplitudeMatchesReference) {
   ASSERT_EQ(expected.width, img.width);
   ASSERT_EQ(expected.height, img.height);
   EXPECT_LE(sr::fractionDiffering(img, expected, 24), 0.005) << "differs from " << ref;
+}
+
+// --- The PMM tab: the record through the analyser the CLI uses, beside seed 001's measurements -----
+
+namespace {
+
+std::string pmmFixture() { return (std::filesystem::path(SSFSRVM_TEST_DATA_DIR) / "pmm_sway_synthetic.csv").string(); }
+
+}  // namespace
+
+TEST(Pmm, PanelNumbersAreTheAnalysers) {
+  wb::PmmInput in;  // seed 001 test C, the fixture's test
+  in.path = pmmFixture();
+  const wb::PmmView v = wb::analysePmmRecord(in);
+  ASSERT_TRUE(v.result.has_value()) << v.status;
+  // The same record straight through the analyser, read as `ssfsrvm analyze pmm` reads it.
+  const an::Table table = an::readTable(in.path);
+  an::PmmRecord rec;
+  rec.t = table.numbers("t");
+  rec.sway_force = table.numbers("Y");
+  rec.yaw_moment = table.numbers("N");
+  rec.heave = table.numbers("heave");
+  rec.pitch = table.numbers("pitch");
+  an::PmmTest test;
+  test.u = 0.599, test.y_max = 0.2, test.period = 20, test.lpp = 3.984;
+  const an::PmmResult ref = an::analysePmm(test, rec);
+  EXPECT_EQ(v.result->y_rate, ref.y_rate);
+  EXPECT_EQ(v.result->y_acc, ref.y_acc);
+  EXPECT_EQ(v.result->n_rate, ref.n_rate);
+  EXPECT_EQ(v.result->n_acc, ref.n_acc);
+  ASSERT_TRUE(ref.sinkage && ref.trim);
+  const std::vector<wb::PmmRow> rows = wb::pmmRows(v);
+  ASSERT_EQ(rows.size(), 6u);
+  EXPECT_EQ(rows[0].name, "Y'v");
+  EXPECT_EQ(rows[0].computed, fmt("%.5f", ref.y_rate));
+  EXPECT_EQ(rows[1].computed, fmt("%.5f", ref.y_acc));
+  EXPECT_EQ(rows[2].computed, fmt("%.5f", ref.n_rate));
+  EXPECT_EQ(rows[3].computed, fmt("%.5f", ref.n_acc));
+  EXPECT_EQ(rows[4].computed, fmt("%.6f", *ref.sinkage));
+  EXPECT_EQ(rows[5].computed, fmt("%.6f", *ref.trim));
+  // The fixture's loads were made from Table 4's EFD derivatives of test C: the measured column is
+  // that table and the record reads it back (the CLI test prints the same 5 decimals).
+  ASSERT_NE(v.reference, nullptr);
+  EXPECT_EQ(v.reference->test, "C");
+  EXPECT_EQ(rows[0].experiment, "-0.21860");
+  EXPECT_EQ(rows[1].experiment, "-0.14610");
+  EXPECT_EQ(rows[2].experiment, "-0.12140");
+  EXPECT_EQ(rows[3].experiment, "0.00750");
+  EXPECT_EQ(rows[0].computed, rows[0].experiment);
+  EXPECT_EQ(rows[3].computed, rows[3].experiment);
+  // The difference is the record's against the measurement, relative to the measurement.
+  EXPECT_EQ(rows[0].difference, fmt("%+.1f %%", 100.0 * (ref.y_rate + 0.2186) / 0.2186));
+  // Test C has no published sinkage or trim (Table 6 gives test D's only).
+  EXPECT_EQ(rows[4].experiment, "--");
+  EXPECT_EQ(rows[4].difference, "--");
+  // The plot: the record and its first harmonic over the analysed window.
+  const sr::LinePlot plot = wb::pmmForcePlot(v);
+  ASSERT_EQ(plot.series.size(), 2u);
+  EXPECT_EQ(plot.series[0].x.size(), rec.t.size());
+  const double w = 2 * std::numbers::pi / 20.0;
+  const auto& fit = plot.series[1];
+  ASSERT_FALSE(fit.x.empty());
+  EXPECT_NEAR(fit.x.front(), ref.y_fit.t0, 1e-4);
+  EXPECT_NEAR(fit.x.back(), ref.y_fit.t1, 1e-4);
+  const double t = fit.x[fit.x.size() / 3];
+  EXPECT_NEAR(fit.y[fit.x.size() / 3], ref.y_fit.mean + ref.y_fit.cos * std::cos(w * t) + ref.y_fit.sin * std::sin(w * t), 1e-3);
+}
+
+TEST(Pmm, MeasuredValuesFollowDepthAndSpeed) {
+  using an::PmmMotion;
+  const wb::PmmReference* d = wb::matchPmmReference(1.2, 0.872, PmmMotion::PureSway);
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->test, "D");
+  EXPECT_DOUBLE_EQ(*d->yv, -0.7154);
+  EXPECT_DOUBLE_EQ(*d->sinkage, -4.833e-3);
+  EXPECT_EQ(wb::matchPmmReference(1.5, 0.872, PmmMotion::PureSway), nullptr);  // only h/T 1.2 was measured
+  EXPECT_EQ(wb::matchPmmReference(1.2, 0.70, PmmMotion::PureSway), nullptr);
+  EXPECT_EQ(wb::matchPmmReference(1.2, 0.599, PmmMotion::PureYaw), nullptr);
+  // The same record analysed as test D: the measured column changes with the speed.
+  wb::PmmInput in;
+  in.path = pmmFixture();
+  in.test.u = 0.872;
+  const wb::PmmView v = wb::analysePmmRecord(in);
+  ASSERT_TRUE(v.result.has_value()) << v.status;
+  const std::vector<wb::PmmRow> rows = wb::pmmRows(v);
+  EXPECT_EQ(rows[0].experiment, "-0.71540");
+  EXPECT_EQ(rows[4].experiment, "-0.004833");
+  EXPECT_NE(rows[4].difference, "--");
+  // A record that is not there: a message, no numbers, no throw.
+  in.path = "/nonexistent/pmm.csv";
+  const wb::PmmView bad = wb::analysePmmRecord(in);
+  EXPECT_FALSE(bad.result.has_value());
+  EXPECT_NE(bad.status.find("pmm.csv"), std::string::npos);
+  EXPECT_EQ(wb::pmmRows(bad)[0].computed, "--");
+}
+
+TEST(ResultsImage, PmmTabMatchesReference) {
+  unsetenv("DISPLAY");
+  wb::PmmPanel pmm;
+  pmm.load(pmmFixture());
+  ASSERT_TRUE(pmm.view().result.has_value()) << pmm.view().status;
+  pmm.input().path = "pmm_sway_synthetic.csv";  // the field shows the name, not this machine's path
+  const wb::ResultsView none;
+  auto render = [&] {
+    sr::OffscreenUi ui(kW, kH);
+    return ui.render(
+        [&] {
+          ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+          ImGui::SetNextWindowSize(ImVec2(kW, kH), ImGuiCond_Always);
+          ImGui::Begin("Results", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings);
+          wb::drawResultsContents(none, ui.fonts(), &pmm, "pmm");
+          ImGui::End();
+        },
+        2);
+  };
+  const sr::Image img = render();
+  const std::string ref = (std::filesystem::path(SSFSRVM_RENDER_REFERENCE_DIR) / "results_pmm.png").string();
+  const char* u = std::getenv("UPDATE_REFERENCES");
+  if (u != nullptr && std::string(u) == "1") {
+    sr::writePng(img, ref);
+    GTEST_SKIP() << "UPDATE_REFERENCES=1: wrote " << ref;
+  }
+  ASSERT_TRUE(std::filesystem::exists(ref)) << ref << " is missing; build ssfsrvm_update_render_references";
+  const sr::Image expected = sr::readPng(ref);
+  ASSERT_EQ(expected.width, img.width);
+  ASSERT_EQ(expected.height, img.height);
+  const double diff = sr::fractionDiffering(img, expected, 24);
+  if (diff > 0.005) {
+    const std::string actual = (std::filesystem::temp_directory_path() / "results_pmm_actual.png").string();
+    sr::writePng(img, actual);
+    FAIL() << 100.0 * diff << " % of pixels differ from " << ref << "; this run's image: " << actual;
+  }
+  // Another speed (test D's measured column, other derivatives): another picture.
+  pmm.input().test.u = 0.872;
+  pmm.load(pmmFixture());
+  EXPECT_GT(sr::fractionDiffering(img, render(), 24), 0.0);
 }
