@@ -108,11 +108,13 @@ int main(int argc, char** argv) {
   }
   const cases::RunSnapshot s = sim->snapshot();
   const double roll = s.trace[s.trace.size() - 1].position[2];
+  // Active planes at the end (with forward speed more than the hull's stations: the wake planes).
+  const long planes = share ? static_cast<long>(bytes) / 120 : static_cast<long>(s.stations.size());
   if (rank == 0)
-    std::printf("{\"ranks\": %d, \"threads\": %d, \"stations\": %d, \"speed\": %g, \"steps\": %d, \"seconds\": %.4f, "
+    std::printf("{\"ranks\": %d, \"threads\": %d, \"stations\": %d, \"planes\": %ld, \"speed\": %g, \"steps\": %d, \"seconds\": %.4f, "
                 "\"step_ms\": %.3f, \"step_ms_median\": %.3f, \"cpu_ms_per_step\": %.3f, \"exchange_ms_per_step\": %.4f, \"allgather_us\": %.2f, \"bytes_per_exchange\": %.0f, "
                 "\"final_roll\": \"%a\"}\n",
-                ranks, omp_get_max_threads(), stations, speed, steps, seconds, 1e3 * seconds / steps, 1e3 * median, 1e3 * cpu / steps,
+                ranks, omp_get_max_threads(), stations, planes, speed, steps, seconds, 1e3 * seconds / steps, 1e3 * median, 1e3 * cpu / steps,
                 1e3 * exchange / steps, allgather_us, bytes, roll);
   return 0;
 }

@@ -30,11 +30,11 @@ import json, math, sys
 a, b, f = (json.loads(x) for x in sys.argv[1:4])
 # Medians of the per-step times (robust against other work on the machine); the means are above.
 t1, t2, tf = a["step_ms_median"], b["step_ms_median"], f["step_ms_median"]
-n, nf = a["stations"], f["stations"]
+n, nf = a["planes"], f["planes"]  # active planes (forward speed: hull stations and wake planes)
 # T(p) = S + c ceil(n/p) + X(p): S the part every rank repeats, c one station's step, X the exchange.
 c = (t1 - tf) / (n - nf)
 s = max(0.0, tf - nf * c)  # noise can make the estimate negative: it is small either way
-print(f"stations {n}, {a['steps']} steps: 1 rank {t1:.2f} ms/step, 2 ranks {t2:.2f} ms/step")
+print(f"stations {a['stations']} ({n} active planes), {a['steps']} steps: 1 rank {t1:.2f} ms/step, 2 ranks {t2:.2f} ms/step")
 print(f"speed-up {t1 / t2:.3f}, parallel efficiency {t1 / (2 * t2):.3f}")
 c1, c2 = a["cpu_ms_per_step"], b["cpu_ms_per_step"]
 print(f"CPU time per step (busiest rank): 1 rank {c1:.2f} ms, 2 ranks {c2:.2f} ms: CPU-time efficiency {c1 / (2 * c2):.3f} "
