@@ -2,7 +2,7 @@
 // runner, the same code the GUI runs. Writes DIR/traces.csv as it goes (flushed every line),
 // DIR/checkpoint.bin every numerics.checkpoint_every seconds of simulated time and DIR/summary.json at
 // the end; SIGTERM or Ctrl-C stop it after the step under way and still write a checkpoint and the
-// summary (status "stopped"). `ssfsrvm run --resume DIR [--set numerics.t_end=...]` continues from
+// summary (status "stopped"); SIGUSR1 writes a checkpoint and goes on. `ssfsrvm run --resume DIR [--set numerics.t_end=...]` continues from
 // DIR/checkpoint.bin (the case is inside it). A numerical fault stops the run with status "failed",
 // the diagnostic on stderr and in the summary, a checkpoint of the last good step and exit code 3.
 // Progress with ETA on stderr.
@@ -27,7 +27,9 @@ namespace ssfsrvm::app {
 namespace {
 
 std::atomic<int> g_signal{0};
+std::atomic<bool> g_checkpoint{false};
 extern "C" void onSignal(int s) { g_signal = s; }
+extern "C" void onCheckpointSignal(int) { g_checkpoint = true; }
 
 struct RunCliOptions {
   cases::ShipCase ship;
@@ -98,6 +100,7 @@ void addRunCommand(CLI::App& app, Runner& run) {
                                o.checkpoint->step, o.checkpoint->t);
     std::signal(SIGTERM, onSignal);
     std::signal(SIGINT, onSignal);
+    std::signal(SIGUSR1, onCheckpointSignal);  // a checkpoint now, the run goes on
     const bool tty = isatty(2) != 0;
     int code = 0;
     {
@@ -108,6 +111,8 @@ void addRunCommand(CLI::App& app, Runner& run) {
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
         const auto state = runner.state();
         const bool done = state == cases::RunState::Finished || state == cases::RunState::Failed;
+        if (g_checkpoint.exchange(false))
+          runner.post([](cases::Simulation<cases::RunSnapshot>& s) { s.checkpoint(); });  // between two steps
         if (g_signal != 0) {
           runner.stop();
           std::cerr << (tty ? "\n" : "") << fmt::format("ssfsrvm: stopped by signal {}; traces kept up to the last step\n",

@@ -24,6 +24,7 @@ public:
   virtual void step() = 0;                  // advance one time step
   virtual bool finished() const = 0;        // the run has reached its end
   virtual Snapshot snapshot() const = 0;    // the state after the last step, for readers
+  virtual void checkpoint() {}              // save the state now where the simulation keeps one (post() it)
 };
 
 enum class RunState { Idle, Running, Paused, Finished, Stopped, Failed };

@@ -344,6 +344,7 @@ public:
   }
 
   bool finished() const override { return driver_->steps() >= steps_total_; }
+  void checkpoint() override { writeCheckpoint(); }
 
   RunSnapshot snapshot() const override {
     RunSnapshot s;
@@ -428,12 +429,14 @@ private:
     }
   }
 
+  // One line, handed to the stream whole (a kill between two lines leaves whole lines).
   void writeLine(const TraceSample& s) {
-    csv_ << fmt::format("{:.10g}", s.t);
-    for (int k = 0; k < 4; ++k) csv_ << fmt::format(",{:.10g}", s.position(k));
-    for (int k = 0; k < 4; ++k) csv_ << fmt::format(",{:.10g}", s.velocity(k));
-    for (int k = 0; k < 4; ++k) csv_ << fmt::format(",{:.10g}", s.load(k));
-    csv_ << fmt::format(",{:.10g}\n", s.position(ship::Roll) / kDeg);
+    std::string line = fmt::format("{:.10g}", s.t);
+    for (int k = 0; k < 4; ++k) line += fmt::format(",{:.10g}", s.position(k));
+    for (int k = 0; k < 4; ++k) line += fmt::format(",{:.10g}", s.velocity(k));
+    for (int k = 0; k < 4; ++k) line += fmt::format(",{:.10g}", s.load(k));
+    line += fmt::format(",{:.10g}\n", s.position(ship::Roll) / kDeg);
+    csv_ << line;
   }
 
   // The driver's state after the last completed step, kept in memory (a fault leaves the driver
