@@ -12,6 +12,10 @@ set_tests_properties(sweep_cli PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" LABELS
 if(NOT SSFSRVM_MPI)
   return()
 endif()
+if(NOT MPIEXEC_EXECUTABLE)
+  message(WARNING "tests/mpi: MPI found but no mpiexec/mpirun: the mpirun tests are not added")
+  return()
+endif()
 
 # The launcher on this machine's loopback only, more ranks than cores allowed. Open MPI: TCP over
 # lo for both its runtime (oob) and its messages (btl), no shared-memory transport, the ob1 layer (no
