@@ -54,20 +54,18 @@ int main(int argc, char** argv) {
     err() << "ssfsrvm: " << e.what() << "\n";
     return 2;
   }
-  // From here an error may hit one rank only while the others wait for it in a collective: with
-  // several ranks it ends them all (MPI_Abort, mpirun's exit code is then the code below). So does
-  // a failed or stopped run: a rank that stops early leaves the others waiting for its loads.
+  // From here an error or a stop may hit one rank only, a step before the others, which then wait for
+  // its loads in a collective: finishTogether ends them all in that case (MPI_Abort, after a few
+  // seconds); when every rank ends, they finalise together with the largest exit code of all.
+  int code = 0;
   try {
-    const int code = run ? run() : 2;
-    if (code != 0) ssfsrvm::app::abortOthers(code);
-    return code;
+    code = run ? run() : 2;
   } catch (const ssfsrvm::InputError& e) {
     err() << "ssfsrvm: " << e.what() << "\n";
-    ssfsrvm::app::abortOthers(2);
-    return 2;
+    code = 2;
   } catch (const std::exception& e) {
     err() << "ssfsrvm: internal error: " << e.what() << "\n";
-    ssfsrvm::app::abortOthers(1);
-    return 1;
+    code = 1;
   }
+  return ssfsrvm::app::finishTogether(code);
 }

@@ -17,9 +17,7 @@ ProcessSession::~ProcessSession() = default;
 
 int processRank() { return parallel::worldRank(); }
 int processCount() { return parallel::worldSize(); }
-void abortOthers(int code) {
-  if (parallel::worldSize() > 1) parallel::MpiSession::abort(code);
-}
+int finishTogether(int code) { return parallel::MpiSession::finishTogether(code); }
 
 cases::RunPlacement runPlacement() {
   if (parallel::worldSize() <= 1) return {};
@@ -39,7 +37,7 @@ ProcessSession::ProcessSession(int&, char**&) {}
 ProcessSession::~ProcessSession() = default;
 int processRank() { return 0; }
 int processCount() { return 1; }
-void abortOthers(int) {}
+int finishTogether(int code) { return code; }
 cases::RunPlacement runPlacement() { return {}; }
 std::unique_ptr<cases::SweepChannel> sweepChannel() { return nullptr; }
 

@@ -25,8 +25,10 @@ private:
 
 int processRank();   // 0 alone
 int processCount();  // 1 alone
-// An error on one of several ranks: end them all (the others may wait in a collective). Alone: nothing.
-void abortOthers(int code);
+// The exit code of the program on every rank: with several ranks it waits until all got here and
+// returns the largest code of all; when this rank ends with an error or a stop and the others do
+// not follow within seconds (they wait for it in a collective), it ends them all. Alone: code.
+int finishTogether(int code);
 
 // The placement of `ssfsrvm run` in this process. Alone (or one rank): every plane, traces written.
 // Several ranks: an MPI station share (plane id % ranks), rank 0 writes traces and summary.

@@ -1,11 +1,13 @@
 #include "solver/parallel/mpi_share.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <mpi.h>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 namespace ssfsrvm::parallel {
@@ -63,6 +65,26 @@ MpiSession::~MpiSession() {
 void MpiSession::abort(int code) {
   if (active()) MPI_Abort(MPI_COMM_WORLD, code);
   std::exit(code);
+}
+
+int MpiSession::finishTogether(int code, double deadline_s) {
+  if (!active() || worldSize() <= 1) return code;
+  MPI_Request req;
+  MPI_Ibarrier(MPI_COMM_WORLD, &req);
+  const double start = MPI_Wtime();
+  for (int done = 0; !done;) {
+    MPI_Test(&req, &done, MPI_STATUS_IGNORE);
+    if (done) break;
+    if (code != 0 && MPI_Wtime() - start > deadline_s) {
+      std::fprintf(stderr, "ssfsrvm: rank %d: the other ranks did not finish with this one (exit code %d); ending them\n",
+                   worldRank(), code);
+      abort(code);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  int all = code;
+  MPI_Allreduce(&code, &all, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  return all;
 }
 
 bool active() {

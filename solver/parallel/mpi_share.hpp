@@ -39,6 +39,12 @@ public:
   MpiSession& operator=(const MpiSession&) = delete;
   // Ends every rank (an error on one rank would leave the others waiting in a collective).
   [[noreturn]] static void abort(int code);
+  // The end of a program on every rank: waits (non-blocking barrier) until every rank got here and
+  // returns the largest exit code of all, so they all finalise cleanly. A rank that does not arrive
+  // within `deadline_s` while this one ends with an error or a stop (code != 0) is stuck in a
+  // collective (another rank failed or stopped a step earlier): then every rank is ended (abort).
+  // Without MPI: returns code.
+  static int finishTogether(int code, double deadline_s = 10.0);
 };
 
 bool active();  // MPI initialised and not finalised
