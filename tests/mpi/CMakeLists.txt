@@ -8,6 +8,7 @@ add_test(NAME sweep_cli
   COMMAND ${CMAKE_COMMAND} -DEXE=${SSFSRVM_EXE} -DCASE=${_case} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sweep_cli
           -DLAUNCH= -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep.cmake)
 set_tests_properties(sweep_cli PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" LABELS sweep)
+ssfsrvm_add_gtest(test_sweep SOURCES test_sweep.cpp LIBS ssfsrvm_solver LABELS sweep)
 
 if(NOT SSFSRVM_MPI)
   return()
@@ -55,5 +56,10 @@ add_test(NAME mpi_traces_forward_speed
 add_test(NAME mpi_sweep
   COMMAND ${CMAKE_COMMAND} -DEXE=${SSFSRVM_EXE} -DCASE=${_case} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi
           -DLAUNCH=${_launch} -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep.cmake)
-set_tests_properties(mpi_traces_zero_speed mpi_traces_forward_speed mpi_sweep PROPERTIES ENVIRONMENT "${_env}"
+# The share alone, 3 ranks (gtest on every rank, rank 0 reports; any rank's failure fails the run).
+add_executable(test_mpi_share test_mpi_share.cpp)
+target_link_libraries(test_mpi_share PRIVATE ssfsrvm_parallel GTest::gtest ssfsrvm_warnings)
+string(REPLACE "|" ";" _launch_list "${_launch}")
+add_test(NAME mpi_share COMMAND ${_launch_list} 3 $<TARGET_FILE:test_mpi_share>)
+set_tests_properties(mpi_traces_zero_speed mpi_traces_forward_speed mpi_sweep mpi_share PROPERTIES ENVIRONMENT "${_env}"
                      LABELS mpi PROCESSORS 2 TIMEOUT 300)
