@@ -37,13 +37,14 @@ double signedDistance(const Contour& loop, cplx p) {
 }
 
 // Stability limit of the explicit free-surface step. Linear surface: eta_t = phi_z, phi_t = -g eta,
-// so a surface wave of wave number k oscillates at omega = sqrt(g k). The shortest wave the surface
-// nodes carry has k_max = pi / dx (two nodes per half wave), dx the smallest node spacing, so
-// omega_max = sqrt(pi g / dx). Classical RK4 is stable on the imaginary axis for omega dt <= 2 sqrt(2):
-//   dt < 2 sqrt(2) / sqrt(pi g / dx) = 2 sqrt(2 / pi) sqrt(dx / g) = 1.60 sqrt(dx / g).
-// The discrete Cauchy operator's largest eigenvalue is somewhat above pi / dx (nodes closer near
-// the body and at the beaches' growth), so the stated limit keeps a margin: c = 1.2.
-constexpr double kStableDtFactor = 1.2;
+// so a surface wave of wave number k oscillates at omega = sqrt(g k), and classical RK4 is stable on
+// the imaginary axis for omega dt <= 2 sqrt(2):  dt < 2 sqrt(2) / sqrt(g k_max) = c sqrt(dx / g),
+// c = 2 sqrt(2) / sqrt(k_max dx), dx the smallest surface node spacing. The continuous bound
+// k_max = pi / dx gives c = 1.6; the discrete operator (linear elements) carries less: in the box tank
+// of tests/solver/section/test_flow_station.cpp the step blows up from about c = 3.0 (k_max dx ~ 0.9,
+// between 2.9 and 3.4 measured).
+// c = 2 keeps a margin of 1.5 for other geometries (a body's waterline panels, the spacing growth).
+constexpr double kStableDtFactor = 2.0;
 double stableDt(double dx, double g) { return kStableDtFactor * std::sqrt(dx / g); }
 
 void checkStableDt(double dt, double dx, double g) {

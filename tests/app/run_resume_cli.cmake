@@ -124,8 +124,8 @@ while(gone EQUAL 0 AND waited LESS 1500)
   execute_process(COMMAND kill -0 ${pid} RESULT_VARIABLE gone ERROR_QUIET)
 endwhile()
 if(had_checkpoint_before OR NOT EXISTS ${WORK}/usr1/checkpoint.bin OR NOT alive EQUAL 0)
-  message(SEND_ERROR "SIGUSR1: checkpoint before the signal ${had_checkpoint_before}, after it: "
-                     "exists? (alive after it: ${alive})")
+  message(SEND_ERROR "SIGUSR1: a checkpoint before the signal: ${had_checkpoint_before}; none after it, or the "
+                     "run ended by it (kill -0 after it: ${alive})")
 else()
   message(STATUS "ok run_sigusr1: a checkpoint on request, the run went on until SIGTERM")
 endif()

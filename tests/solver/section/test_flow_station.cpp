@@ -273,3 +273,46 @@ TEST(FlowStation, ANonFiniteFreeSurfaceIsANumericalFaultWithASuggestion) {
     EXPECT_NE(f.suggestion().find("reduce numerics.dt"), std::string::npos);
   }
 }
+
+TEST(FlowStation, TheStatedStabilityLimitSeparatesStableFromUnstableSteps) {
+  // The limit of flow_station.cpp, dt < 2 sqrt(dx / g) for the smallest surface spacing dx: just
+  // under it a disturbed surface stays bounded; at twice it the explicit step blows up. Measured in
+  // this tank (peak |eta| late in 400 steps): 1.2 x the limit 1e-7 m, 1.44 x 1e-8 m, 1.56 x 1e-4 m
+  // (growing), 1.68 x 1e83 m: the onset is near 1.5 times the stated limit.
+  StationSpec s;
+  s.flow = boxTank();
+  const double dx = s.flow.domain.fs_dx_near, limit = 2.0 * std::sqrt(dx / s.flow.g);
+  auto peakAfter = [&](double dt, bool& fault) {
+    auto st = makeFlowStation(s);  // spec.dt = 0: the station does not check; this test steps beyond
+    st->setSection({rectangleSection(2.0, 1.0, 0.2, 0.6)}, cplx(0, -0.4));
+    double peak = 0, t = 0;
+    fault = false;
+    try {
+      for (int n = 0; n < 300; ++n, t += dt) {
+        StepMotion m;
+        m.dt = dt;
+        const double w = 2.0;  // a short roll push, then at rest
+        if (t < 1.5) {
+          m.start.x = Eigen::Vector3d(0, 0, 0.02 * std::sin(w * t));
+          m.start.v = Eigen::Vector3d(0, 0, 0.02 * w * std::cos(w * t));
+          m.end.x = Eigen::Vector3d(0, 0, 0.02 * std::sin(w * (t + dt)));
+          m.end.v = Eigen::Vector3d(0, 0, 0.02 * w * std::cos(w * (t + dt)));
+        }
+        st->advance(t, dt, m);
+        if (n > 250)
+          for (const auto& p : st->view().surface) peak = std::max(peak, std::abs(p[1]));
+      }
+    } catch (const ssfsrvm::NumericalFault&) {
+      fault = true;
+    }
+    return peak;
+  };
+  bool fault = false;
+  const double under = peakAfter(0.95 * limit, fault);
+  EXPECT_FALSE(fault);
+  EXPECT_LT(under, 0.02);  // below the push's own wave height (0.02 rad on a 2 m beam)
+  const double over = peakAfter(2.0 * limit, fault);
+  EXPECT_TRUE(fault || over > 1.0) << "peak " << over << " m at twice the limit";
+  std::cout << "peak |eta| after 250 steps: " << under << " m at 0.95 x the limit; "
+            << (fault ? std::string("a numerical fault") : fmt::format("{:.3g} m", over)) << " at 2 x\n";
+}

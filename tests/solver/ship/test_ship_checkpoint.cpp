@@ -379,16 +379,16 @@ TEST(ShipFaults, AStationModelWithoutCheckpointSupportSaysSo) {
 }
 
 TEST(ShipFaults, ATimeStepAboveTheFreeSurfaceStabilityLimitIsRefusedWithTheLimit) {
-  // fs_dx_near = beam / 12 = 0.0308 m: limit 1.2 sqrt(dx / g) = 0.0672 s.
-  const section::StationSpec st = flowSpec(0.1);
+  // fs_dx_near = beam / 12 = 0.0308 m: limit 2 sqrt(dx / g) = 0.1121 s.
+  const section::StationSpec st = flowSpec(0.12);
   try {
     (void)section::makeFlowStation(st);
     FAIL() << "no throw";
   } catch (const InputError& e) {
     EXPECT_EQ(e.where(), "numerics.dt");
-    EXPECT_NE(e.problem().find("dt = 0.1 s is above the stability limit 0.06728 s"), std::string::npos) << e.what();
+    EXPECT_NE(e.problem().find("dt = 0.12 s is above the stability limit 0.1121 s"), std::string::npos) << e.what();
   }
-  EXPECT_NO_THROW((void)section::makeFlowStation(flowSpec(0.06)));
+  EXPECT_NO_THROW((void)section::makeFlowStation(flowSpec(0.11)));
 }
 
 TEST(ShipFaults, TheFlowSectionsBoundarySystemsAreWellConditioned) {
