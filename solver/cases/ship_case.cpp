@@ -219,6 +219,18 @@ std::string duration(double s) {
 
 constexpr const char* kCheckpointName = "checkpoint.bin";
 
+// FNV-1a over the hull's vertex and triangle bytes: a resumed run refuses a mesh file that changed.
+std::uint64_t meshHash(const geometry::TriMesh& m) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto add = [&](const void* p, std::size_t n) {
+    const auto* c = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ c[i]) * 1099511628211ull;
+  };
+  for (const auto& v : m.vertices) add(v.data(), 3 * sizeof(double));
+  for (const auto& t : m.triangles) add(t.data(), sizeof(t[0]) * t.size());
+  return h;
+}
+
 class ShipRun : public Simulation<RunSnapshot> {
 public:
   ShipRun(const ShipCase& c, const std::filesystem::path& out, RunPlacement placement, const RunCheckpoint* resume = nullptr)
@@ -249,6 +261,7 @@ public:
 
     ship::ShipModel m;
     m.hull = r.loaded.mesh;
+    hull_hash_ = meshHash(m.hull);
     m.keels = report_.keels;
     m.calm = report_.position;
     // O^ = G: the roll and pitch axes pass through the centre of gravity (the paper's O^ -> G vector
@@ -477,6 +490,8 @@ private:
     w.f64(good_t_);
     w.u64(case_.parameters.size());
     for (const auto& p : case_.parameters) w.str(p.key), w.str(p.value), w.str(p.origin);
+    w.tag("hull");
+    w.u64(hull_hash_);
     w.tag("trace");
     w.u64(trace_.size());
     for (std::size_t i = 0; i < trace_.size(); ++i) {
@@ -499,6 +514,10 @@ private:
   // The inverse of writeCheckpoint after the parameters (read by readRunCheckpoint).
   void restoreFrom(const RunCheckpoint& ck) {
     CheckpointReader& r = *ck.state;
+    r.expect("hull");
+    if (r.u64() != hull_hash_)
+      throw InputError(ck.file.string(), fmt::format("the checkpoint was computed with another hull mesh than {} is now",
+                                                     hull_path_));
     r.expect("trace");
     const std::size_t n = r.count(13 * 9);
     for (std::size_t i = 0; i < n; ++i) {
@@ -634,6 +653,7 @@ private:
   bool checkpoints_ = false, checkpoint_warned_ = false;
   CheckpointWriter good_;  // the driver after the last completed step
   long good_step_ = 0, checkpoint_steps_ = 0, first_step_ = 0;
+  std::uint64_t hull_hash_ = 0;
   double good_t_ = 0, wall_before_ = 0;  // wall time of the runs before a resume
   std::unique_ptr<ship::ShipDriver> driver_;
   long steps_total_ = 0;

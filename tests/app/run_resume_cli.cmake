@@ -129,3 +129,17 @@ if(had_checkpoint_before OR NOT EXISTS ${WORK}/usr1/checkpoint.bin OR NOT alive 
 else()
   message(STATUS "ok run_sigusr1: a checkpoint on request, the run went on until SIGTERM")
 endif()
+
+# A hull mesh file changed since the checkpoint is refused.
+set(box_faces "f 1 3 4\nf 1 4 2\nf 5 6 8\nf 5 8 7\nf 1 2 6\nf 1 6 5\nf 3 7 8\nf 3 8 4\nf 1 5 7\nf 1 7 3\nf 2 4 8\nf 2 8 6\n")
+file(WRITE ${WORK}/box.obj "v 0 -0.2 0\nv 3 -0.2 0\nv 0 0.2 0\nv 3 0.2 0\nv 0 -0.2 0.3\nv 3 -0.2 0.3\nv 0 0.2 0.3\nv 3 0.2 0.3\n${box_faces}")
+execute_process(COMMAND ${EXE} run --set hull.file=${WORK}/box.obj --set condition.draft=0.15 --set condition.kg=0.1
+                        --set numerics.station_model=quasi-static --set stations.count=6 --set numerics.dt=0.02
+                        --set numerics.t_end=0.1 --quiet --out ${WORK}/box
+  RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(SEND_ERROR "resume: the box run failed (exit ${rc}): ${err}")
+endif()
+file(WRITE ${WORK}/box.obj "v 0 -0.2 0\nv 3.1 -0.2 0\nv 0 0.2 0\nv 3.1 0.2 0\nv 0 -0.2 0.3\nv 3.1 -0.2 0.3\nv 0 0.2 0.3\nv 3.1 0.2 0.3\n${box_faces}")
+expect_bad(resume_hull_changed "box/checkpoint.bin: the checkpoint was computed with another hull mesh than .*box.obj is now"
+           run --resume ${WORK}/box --set numerics.t_end=0.2)
