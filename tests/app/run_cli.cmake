@@ -47,6 +47,11 @@ expect_bad(run_heeled_calm "condition.heel" run ${WORK}/heeled.toml --out ${WORK
 expect_bad(run_dt_above_limit "numerics.dt: dt = 0.2 s is above the stability limit [0-9.]+ s of the explicit free-surface step"
            run ${CASE} --set numerics.dt=0.2 --out ${WORK}/bad)
 
+# No roll inertia and no added mass: eq. (4) is singular from the start; a fault before the first step
+# is the case's fault (exit 2), named as such.
+expect_bad(run_singular_inertia "the initial state: numerical fault at step 0, t = 0 s: non-finite body acceleration"
+           run ${CASE} ${quick} --set condition.kxx=0 --set numerics.added_mass=false --out ${WORK}/bad)
+
 # SIGTERM: a long run stopped after 3 s keeps every step it made, says so in the summary and writes
 # a checkpoint (periodic ones are off here: the one there is the stop's) that --resume reads.
 execute_process(COMMAND timeout -s TERM 3 ${EXE} run ${CASE} ${quick} --set numerics.t_end=100000
