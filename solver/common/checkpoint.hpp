@@ -75,7 +75,7 @@ public:
     const std::int64_t r = i64(), c = i64();
     if (r < 0 || c < 0 || (M::RowsAtCompileTime != Eigen::Dynamic && r != M::RowsAtCompileTime) ||
         (M::ColsAtCompileTime != Eigen::Dynamic && c != M::ColsAtCompileTime) ||
-        static_cast<std::uint64_t>(r) * static_cast<std::uint64_t>(c) > remaining() / 9)
+        (c > 0 && static_cast<std::uint64_t>(r) > remaining() / 9 / static_cast<std::uint64_t>(c)))
       fail("a matrix of the wrong size");
     m.resize(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c));
     for (Eigen::Index j = 0; j < m.cols(); ++j)

@@ -127,7 +127,8 @@ public:
   Eigen::Vector3d centreToG() const;
 
   void save(CheckpointWriter& w) const;
-  // Throws InputError (naming the checkpoint) when the archive is not of this driver's kind of run.
+  // Throws InputError (naming the checkpoint) when the archive is not of this driver's kind of run;
+  // the driver is then half restored: discard it.
   void restore(CheckpointReader& r);
 
 private:

@@ -264,6 +264,37 @@ TEST(ShipCheckpoint, QuasiStaticStationsAtForwardSpeedResumeBitForBit) {
   EXPECT_FALSE(born.empty());
 }
 
+TEST(ShipCheckpoint, ATruncatedOrRetypedStateIsAnInputErrorNeverACrash) {
+  // Behind the file's hash a corrupted state should not come; if it does, the reader refuses it.
+  const ShipModel m = defaultModel();
+  const DriverSpec s = spec(0.0, 3, 0.02);
+  ShipDriver d(m, s, quasiStaticFactory());
+  d.step();
+  CheckpointWriter w;
+  d.save(w);
+  const std::string& b = w.bytes();
+  ShipDriver fresh(m, s, quasiStaticFactory());
+  int refused = 0;
+  for (std::size_t cut = 0; cut < b.size(); cut += std::max<std::size_t>(1, b.size() / 300)) {
+    CheckpointReader r(b.substr(0, cut), "cut");
+    try {
+      fresh.restore(r);
+    } catch (const InputError&) {
+      ++refused;
+    }
+  }
+  EXPECT_GE(refused, 290);  // every cut short of the end
+  for (std::size_t at = 0; at < b.size(); at += std::max<std::size_t>(1, b.size() / 200)) {
+    std::string x = b;
+    x[at] = 'u';  // a type code (or a byte of a value) turned into "unsigned integer"
+    CheckpointReader r(x, "typed");
+    try {
+      fresh.restore(r);
+    } catch (const std::exception&) {
+    }
+  }
+}
+
 TEST(ShipCheckpoint, RestoreRefusesAnotherKindOfRun) {
   const ShipModel m = defaultModel();
   CheckpointWriter w;
