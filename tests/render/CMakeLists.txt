@@ -26,7 +26,8 @@ if(TARGET ssfsrvm_workbench_ui)
     LABELS render)
   target_compile_definitions(ssfsrvm_results_tests PRIVATE
     SSFSRVM_RENDER_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"
-    SSFSRVM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../app/data")
+    SSFSRVM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../app/data"
+    SSFSRVM_SHARED_DATA_DIR="${SSFSRVM_SHARED_DATA}")
   add_custom_command(TARGET ssfsrvm_update_render_references POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E env UPDATE_REFERENCES=1 $<TARGET_FILE:ssfsrvm_results_tests> --gtest_filter=ResultsImage.*
     VERBATIM)

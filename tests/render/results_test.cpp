@@ -20,6 +20,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <numbers>
+#include <chrono>
+#include <thread>
 
 namespace wb = ssfsrvm::workbench;
 namespace cs = ssfsrvm::cases;
@@ -263,6 +265,38 @@ TEST(HullPreview, EditingTheTableRedrawsTheHullView) {
   const sr::RectF r = ui.rects().hull;
   const double diff = sr::fractionDiffering(wb::cropImage(before, r), wb::cropImage(after, r), 24);
   EXPECT_GT(diff, 0.01);  // 21 strips with keels -> 5 without
+}
+
+// Closing the window while the hull panel rebuilds a large mesh must not wait for the rebuild: the
+// UI goes at once and the job, on its own thread, ends by itself.
+TEST(HullPreview, DestroyingTheUiDoesNotWaitForARebuild) {
+  unsetenv("DISPLAY");
+  const std::filesystem::path dtc = std::filesystem::path(SSFSRVM_SHARED_DATA_DIR) / "hulls" / "DTC-scaled.stl.gz";
+  if (!std::filesystem::exists(dtc)) GTEST_SKIP() << dtc << " is absent (shared data set)";
+  auto ship = wb::makeShipCase();
+  cs::HullSource h;
+  cs::ConditionInput c;
+  ASSERT_TRUE(ship->hullInput(h, c));
+  sr::OffscreenUi off(640, 400);
+  const wb::RunStatus idle;
+  const int before = wb::backgroundJobsRunning();
+  int during = 0;
+  {
+    wb::WorkbenchUi ui(off.gl(), off.fonts(), wb::previewHullFigure(h, c, 5, "uniform"), ship.get());
+    ui.camera_input = false;
+    off.render([&] { ui.draw(nullptr, idle, 640, 400); }, 2);  // the case as it is: no rebuild
+    ship->table().setFromText("hull.file", "\"" + dtc.string() + "\"", "test");  // 116 062 triangles
+    ship->table().setFromText("condition.draft", "0.244", "test");
+    for (int i = 0; i < 400 && !ui.busy(); ++i) off.render([&] { ui.draw(nullptr, idle, 640, 400); }, 1);
+    ASSERT_TRUE(ui.busy()) << "the edit started no rebuild";
+    during = wb::backgroundJobsRunning();
+  }  // the UI is destroyed here, the rebuild still running
+  const int after = wb::backgroundJobsRunning();
+  for (int i = 0; i < 1200 && wb::backgroundJobsRunning() > before; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(wb::backgroundJobsRunning(), before) << "the rebuild did not end";
+  EXPECT_EQ(during, before + 1);
+  if (after == before) GTEST_SKIP() << "the rebuild finished before the UI was destroyed; nothing shown";
+  EXPECT_EQ(after, before + 1);  // the destructor returned with the job still under way
 }
 
 TEST(Results, ExperimentColumnIsTheAnalyserOnTheOverlay) {
