@@ -24,10 +24,12 @@
 #include <filesystem>
 #include <thread>
 #include <variant>
+#include <string>
 #include <vector>
 
 #include <sys/resource.h>
 #include <time.h>
+#include <unistd.h>
 
 namespace ssfsrvm::workbench {
 
@@ -144,7 +146,28 @@ int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindo
       return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
              1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
     };
-    double cpuAtStart = 0, guiAtStart = 0;
+    double cpuAtStart = 0, guiAtStart = 0, rasterAtStart = 0;
+    // CPU seconds of this process's threads named llvmpipe-N (Mesa's software rasteriser), from
+    // /proc: what drawing costs besides the GUI thread, whatever else the machine runs.
+    auto rasterSeconds = [] {
+      double total = 0;
+      std::error_code ec;
+      for (const auto& e : std::filesystem::directory_iterator("/proc/self/task", ec)) {
+        std::FILE* f = std::fopen((e.path() / "stat").c_str(), "r");
+        if (f == nullptr) continue;
+        char buf[1024] = {};
+        const std::size_t n = std::fread(buf, 1, sizeof buf - 1, f);
+        std::fclose(f);
+        const std::string st(buf, n);
+        const auto open = st.find('('), close = st.rfind(')');
+        if (open == std::string::npos || close == std::string::npos || st.compare(open + 1, 8, "llvmpipe") != 0) continue;
+        // Fields after the name: state (3), ... utime (14), stime (15).
+        unsigned long long utime = 0, stime = 0;
+        if (std::sscanf(st.c_str() + close + 2, "%*c %*d %*d %*d %*d %*d %*u %*u %*u %*u %*u %llu %llu", &utime, &stime) == 2)
+          total += static_cast<double>(utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
+      }
+      return total;
+    };
     auto guiThreadSeconds = [] {  // this (GUI) thread only: ImGui, panels, GL submission
       timespec ts{};
       clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
@@ -236,7 +259,7 @@ int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindo
       if (req.stop) runner.requestStop();
       if (o.bench_frames > 0) {
         frameMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-        if (frameMs.size() == 10) cpuAtStart = cpuSeconds(), guiAtStart = guiThreadSeconds();
+        if (frameMs.size() == 10) cpuAtStart = cpuSeconds(), guiAtStart = guiThreadSeconds(), rasterAtStart = rasterSeconds();
         if (static_cast<int>(frameMs.size()) >= o.bench_frames + 10) {
           const std::vector<double> v(frameMs.begin() + 10, frameMs.end());  // the first frames compile shaders
           const auto s = runner.latest();
@@ -252,9 +275,10 @@ int runWorkbenchWindow(render::HullFigure hull, RunCase& runCase, const RunWindo
             return std::vector<double>(a.end() - static_cast<std::ptrdiff_t>(std::min(n, a.size())), a.end());
           };
           const std::vector<double> sub = tail(phaseSubmit, v.size()), swp = tail(phaseSwap, v.size()), vtx = tail(vertices, v.size());
+          const double rasterMs = 1e3 * (rasterSeconds() - rasterAtStart) / static_cast<double>(v.size());
           std::printf("bench-ui phases: submit p50 %.2f ms, swap (rasteriser + present) p50 %.2f ms p95 %.2f ms, "
-                      "%.0f ImGui vertices per frame (p50)\n",
-                      percentile(sub, 50), percentile(swp, 50), percentile(swp, 95), percentile(vtx, 50));
+                      "%.0f ImGui vertices per frame (p50); CPU per frame in llvmpipe's threads %.2f ms\n",
+                      percentile(sub, 50), percentile(swp, 50), percentile(swp, 95), percentile(vtx, 50), rasterMs);
           break;
         }
       }
