@@ -21,8 +21,11 @@ int finishTogether(int code) { return parallel::MpiSession::finishTogether(code)
 
 cases::RunPlacement runPlacement() {
   if (parallel::worldSize() <= 1) return {};
+  cases::RunPlacement p;
   auto share = std::make_shared<parallel::MpiStationShare>();
-  return {share, share->rank() == 0};
+  p.writes_traces = share->rank() == 0;
+  p.share = std::move(share);
+  return p;
 }
 
 std::unique_ptr<cases::SweepChannel> sweepChannel() {

@@ -61,7 +61,10 @@ int main(int argc, char** argv) {
 
   std::shared_ptr<parallel::MpiStationShare> share;
   if (ranks > 1) share = std::make_shared<parallel::MpiStationShare>();
-  auto sim = cases::makeShipRun(c, {}, cases::RunPlacement{share, rank == 0});
+  cases::RunPlacement placement;
+  placement.share = share;
+  placement.writes_traces = rank == 0;
+  auto sim = cases::makeShipRun(c, {}, placement);
   for (int k = 0; k < 2; ++k) sim->step();  // the first steps build the stations' solvers
   parallel::barrier();
   const double ex0 = share ? share->stats().seconds : 0;

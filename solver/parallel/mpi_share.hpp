@@ -16,7 +16,7 @@
 // rank count. Instead one MPI_Allgatherv gives every rank each plane's loads (15 doubles: A_jk 3x3,
 // A_4k 3, the viscous part 3) and every rank sums them in station order exactly as the single
 // process does: bit-for-bit the same traces with 1, 2 or 3 ranks. The traffic is the same order of
-// magnitude (120 bytes per plane per evaluation: 5 kB for 40 planes, against 96 bytes for the sums),
+// magnitude (120 bytes per plane per evaluation: 5 kB for 40 planes, against 160 bytes for the sums),
 // still one collective per step, latency-bound below some tens of kB.
 #include <memory>
 #include <optional>
