@@ -33,9 +33,11 @@ void addSweepCommand(CLI::App& app, Runner& run) {
   cmd->add_option("case", o.case_file, "Case file (TOML) of every variant (as for `ssfsrvm run`)");
   cmd->add_option("--vary", o.vary,
                   "key=v1,v2,... : a swept key and its values (TOML text; commas inside [] stay in a value). "
-                  "Repeatable: the variants are the cartesian product, the last --vary fastest");
+                  "Repeatable: the variants are the cartesian product, the last --vary fastest")
+      ->allow_extra_args(false);
   cmd->add_option("--sweep", o.sweep_file, "Sweep file: one 'key = v1, v2, ...' per line (# comments); before --vary");
-  cmd->add_option("--set", o.sets, "key=value for every variant (before the variant's values). Repeatable");
+  cmd->add_option("--set", o.sets, "key=value for every variant (before the variant's values). Repeatable")
+      ->allow_extra_args(false);
   cmd->add_option("--out", o.out, "Output directory: DIR/<variant>/{traces.csv,summary.json}, DIR/sweep.csv");
   cmd->add_option("--index", o.index, "Run only variant I (0-based; a batch array job's task id) and write no table")
       ->check(CLI::NonNegativeNumber);
