@@ -31,9 +31,11 @@ a, b, f = (json.loads(x) for x in sys.argv[1:4])
 # Medians of the per-step times (robust against other work on the machine); the means are above.
 t1, t2, tf = a["step_ms_median"], b["step_ms_median"], f["step_ms_median"]
 n, nf = a["planes"], f["planes"]  # active planes (forward speed: hull stations and wake planes)
-# T(p) = S + c ceil(n/p) + X(p): S the part every rank repeats, c one station's step, X the exchange.
-c = (t1 - tf) / (n - nf)
-s = max(0.0, tf - nf * c)  # noise can make the estimate negative: it is small either way
+# T(p) = S + c ceil(n/p) + X(p): S the part every rank repeats, c one station's step, X the exchange;
+# c and S from CPU times (1 rank, 48 and 2 planes): the work itself, not what the scheduler gave it.
+cf = f["cpu_ms_per_step"]
+c = (a["cpu_ms_per_step"] - cf) / (n - nf)
+s = max(0.0, cf - nf * c)  # noise (and cache effects of many planes) can make it negative: it is small
 print(f"stations {a['stations']} ({n} active planes), {a['steps']} steps: 1 rank {t1:.2f} ms/step, 2 ranks {t2:.2f} ms/step")
 print(f"speed-up {t1 / t2:.3f}, parallel efficiency {t1 / (2 * t2):.3f}")
 c1, c2 = a["cpu_ms_per_step"], b["cpu_ms_per_step"]
@@ -42,8 +44,10 @@ print(f"CPU time per step (busiest rank): 1 rank {c1:.2f} ms, 2 ranks {c2:.2f} m
 print(f"per-station cost {c:.3f} ms/step; the rest of a step {s:.3f} ms ({100 * s / t1:.1f} % at 1 rank)")
 print(f"exchange at 2 ranks {b['exchange_ms_per_step']:.3f} ms/step (packing, all-gather, waiting for the other rank); "
       f"the all-gather alone {b['allgather_us']:.1f} us for {b['bytes_per_exchange']:.0f} bytes")
+model1 = s + c * n
 model2 = s + c * math.ceil(n / 2) + b["allgather_us"] / 1e3
-print(f"model at 2 ranks {model2:.2f} ms/step (measured {t2:.2f}): expected efficiency {t1 / (2 * model2):.3f}")
+print(f"model (CPU-time figures): 1 rank {model1:.2f} ms/step, 2 ranks {model2:.2f} ms/step: expected efficiency "
+      f"{model1 / (2 * model2):.3f} on 2 free cores")
 for m in sorted({n, 128}):
     tm = s + c * m  # one rank, m stations
     for p in (16, 32, 64):
