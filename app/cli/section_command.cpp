@@ -11,6 +11,7 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/hull_options.hpp"
 #include "solver/common/error.hpp"
+#include "solver/analysis/ensemble.hpp"
 #include "solver/section/forced_motion.hpp"
 #include "solver/section/vortex/cylinder.hpp"
 
@@ -104,6 +105,60 @@ nlohmann::json matrixJson(const section::Mat3d& a) {
   return j;
 }
 
+// --viscous: seeded runs of the random vortex method beside the potential result r.
+int printViscous(const geometry::Contour& body, section::ForcedMotionSpec s, const section::ForcedMotionResult& r,
+                 const std::string& mode, double nu, double core, int seeds, std::uint64_t seed0, bool json) {
+  const int m = s.mode;
+  s.viscous.on = true;
+  s.viscous.nu = nu;
+  s.viscous.core = core;
+  std::vector<section::ForcedMotionResult> runs(static_cast<std::size_t>(seeds));
+  // Seeds are independent runs, each with its own generator: the results do not depend on the threads.
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int i = 0; i < seeds; ++i) {
+    section::ForcedMotionSpec si = s;
+    si.viscous.seed = seed0 + static_cast<std::uint64_t>(i);
+    runs[static_cast<std::size_t>(i)] = section::runForcedMotion(body, si);
+  }
+  std::vector<double> b, a;
+  for (const auto& v : runs) b.push_back(v.damping(m)), a.push_back(v.added_mass(m));
+  const analysis::Interval bi = analysis::meanInterval(b), ai = analysis::meanInterval(a);
+  const int k = m + 1;
+  if (json) {
+    nlohmann::json j;
+    j["mode"] = mode;
+    j["omega_rad_s"] = r.omega;
+    j["nu_m2_s"] = nu;
+    j["core_m"] = runs.front().core;
+    j["potential"] = {{"added_mass", r.added_mass(m)}, {"damping", r.damping(m)}, {"damping_energy", r.damping_energy}};
+    nlohmann::json per = nlohmann::json::array();
+    for (std::size_t i = 0; i < runs.size(); ++i)
+      per.push_back({{"seed", seed0 + i},
+                     {"added_mass", runs[i].added_mass(m)},
+                     {"damping", runs[i].damping(m)},
+                     {"damping_energy", runs[i].damping_energy},
+                     {"blobs", runs[i].blobs},
+                     {"circulation_total", runs[i].circulation_total}});
+    j["seeds"] = per;
+    j["damping"] = analysis::intervalJson(bi);
+    j["added_mass"] = analysis::intervalJson(ai);
+    j["viscous_damping"] = {{"mean", bi.mean - r.damping(m)}, {"low", bi.low - r.damping(m)}, {"high", bi.high - r.damping(m)}};
+    j["units"] = "per unit length; damping N s/m (sway, heave) or N m s/m (roll), added mass kg/m or kg m^2/m";
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  fmt::print("{} {} at T = {} s, nu {:.3g} m^2/s, core {:.4g} m; potential: A_{}{} {:.6g}, B_{}{} {:.6g} (wave energy {:.6g})\n",
+             "section", mode, s.period, nu, runs.front().core, k, k, r.added_mass(m), k, k, r.damping(m), r.damping_energy);
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    fmt::print("seed {:3d}: A_{}{} {:.6g}  B_{}{} {:.6g}  wave energy {:.6g}  blobs {}  circulation {:.3g} m^2/s\n",
+               seed0 + i, k, k, runs[i].added_mass(m), k, k, runs[i].damping(m), runs[i].damping_energy, runs[i].blobs,
+               runs[i].circulation_total);
+  fmt::print("B_{}{} {:.6g} [{:.6g}, {:.6g}] (95%, {} seeds); viscous part B - B_potential {:.6g} [{:.6g}, {:.6g}]\n", k, k,
+             bi.mean, bi.low, bi.high, bi.n_seeds, bi.mean - r.damping(m), bi.low - r.damping(m), bi.high - r.damping(m));
+  fmt::print("A_{}{} {:.6g} [{:.6g}, {:.6g}]\n", k, k, ai.mean, ai.low, ai.high);
+  return 0;
+}
+
 }  // namespace
 
 void addSectionCommand(CLI::App& app, Runner& run) {
@@ -120,13 +175,18 @@ void addSectionCommand(CLI::App& app, Runner& run) {
   static ShapeOptions fs;
   static std::string mode = "heave";
   static double amplitude = 0, period = 0, depth = 0, roll_z = 0;
-  static int cycles = 30, ppw = 30, steps = 60, panels = 80;
-  static bool fjson = false;
+  static int cycles = 30, ppw = 30, steps = 60, panels = 80, ramp_cycles = 2, analysis_cycles = 6;
+  static bool fjson = false, viscous = false;
+  static double nu = 1e-6, core = 0;
+  static int seeds = 1;
+  static std::uint64_t seed0 = 1;
   addShapeOptions(*fc, fs);
   fc->add_option("--mode", mode, "sway, heave or roll")->check(CLI::IsMember({"sway", "heave", "roll"}))->capture_default_str();
   fc->add_option("--amplitude", amplitude, "Motion amplitude (m; deg for roll)")->required();
   fc->add_option("--period", period, "Motion period (s)")->required();
-  fc->add_option("--cycles", cycles, "Simulated periods (2 ramp, the last 6 analysed)")->capture_default_str();
+  fc->add_option("--cycles", cycles, "Simulated periods (ramp included)")->capture_default_str();
+  fc->add_option("--ramp-cycles", ramp_cycles, "Periods over which the motion is ramped up")->capture_default_str();
+  fc->add_option("--analysis-cycles", analysis_cycles, "The last periods, Fourier-analysed")->capture_default_str();
   fc->add_option("--depth", depth, "Water depth (m); 0: deep (half a deep-water wavelength, at least 4 drafts)")
       ->capture_default_str();
   fc->add_option("--roll-centre-z", roll_z, "Height of the roll centre above the waterline (m)")->capture_default_str();
@@ -134,14 +194,29 @@ void addSectionCommand(CLI::App& app, Runner& run) {
   fc->add_option("--steps-per-period", steps, "Time steps per period (RK4)")->capture_default_str();
   fc->add_option("--panels", panels, "Panels on the wetted body")->capture_default_str();
   fc->add_flag("--json", fjson, "Print JSON (a_inf, added_mass, damping, damping_energy, ...)");
+  fc->add_flag("--viscous", viscous,
+               "Random vortex method on the same flow (eddy damping): the potential run first, then --seeds seeded "
+               "viscous runs (in parallel); prints each seed, the ensemble mean with its 95% t-interval, and the "
+               "viscous part (mean minus potential)");
+  fc->add_option("--nu", nu, "Kinematic viscosity (m^2/s), with --viscous")->capture_default_str();
+  fc->add_option("--seeds", seeds, "Seeded viscous runs, with --viscous")->capture_default_str();
+  fc->add_option("--seed", seed0, "First seed (the runs use seed, seed + 1, ...)")->capture_default_str();
+  fc->add_option("--core", core, "Blob core radius (m); 0: the body panel length")->capture_default_str();
   fc->callback([&run] {
     run = [] {
       const geometry::Contour body = makeShape(fs);
       section::ForcedMotionSpec s;
+      if (viscous && !(nu > 0)) throw InputError("--nu", fmt::format("must be positive, got {}", nu));
+      if (viscous && seeds < 1) throw InputError("--seeds", fmt::format("need at least 1, got {}", seeds));
+      if (core < 0) throw InputError("--core", fmt::format("must be >= 0, got {}", core));
       s.mode = modeIndex(mode);
       s.amplitude = s.mode == 2 ? amplitude * kDeg : amplitude;
       s.period = period;
       s.cycles = cycles;
+      s.ramp_cycles = ramp_cycles;
+      s.analysis_cycles = analysis_cycles;
+      if (ramp_cycles < 0) throw InputError("--ramp-cycles", fmt::format("must be >= 0, got {}", ramp_cycles));
+      if (analysis_cycles < 1) throw InputError("--analysis-cycles", fmt::format("need at least 1, got {}", analysis_cycles));
       s.depth = depth;
       if (depth < 0) throw InputError("--depth", fmt::format("must be positive (or 0 for deep water), got {}", depth));
       s.rho = fs.cond.rho;
@@ -155,6 +230,7 @@ void addSectionCommand(CLI::App& app, Runner& run) {
       s.smooth_every = 10;
       const section::ForcedMotionResult r = section::runForcedMotion(body, s);
       const int m = s.mode;
+      if (viscous) return printViscous(body, s, r, mode, nu, core, seeds, seed0, fjson);
       if (fjson) {
         nlohmann::json j;
         j["shape"] = fs.shape;

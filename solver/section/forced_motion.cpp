@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "solver/common/error.hpp"
+#include "solver/section/vortex/station_vortices.hpp"
 
 namespace ssfsrvm::section {
 
@@ -38,6 +39,64 @@ std::pair<cplx, cplx> separateWaves(const std::vector<double>& d, const std::vec
   }
   const Eigen::VectorXcd x = A.colPivHouseholderQr().solve(b);
   return {x(0), x(1)};
+}
+
+cplx wettedCentre(const Contour& body) {
+  // The area centroid of the part below z = 0 (the contour clipped by the half plane): inside a
+  // convex wetted part, unlike the mean of the points, which crowd where the contour is refined.
+  std::vector<cplx> clip;
+  const auto& q = body.points;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const cplx a(q[i].x(), q[i].y()), b(q[(i + 1) % q.size()].x(), q[(i + 1) % q.size()].y());
+    if (a.imag() <= 0) clip.push_back(a);
+    if ((a.imag() < 0) != (b.imag() < 0) && a.imag() != b.imag()) clip.push_back(a + (b - a) * (-a.imag() / (b.imag() - a.imag())));
+  }
+  double area = 0;
+  cplx m = 0;
+  for (std::size_t i = 0; i < clip.size(); ++i) {
+    const cplx a = clip[i], b = clip[(i + 1) % clip.size()];
+    const double cr = a.real() * b.imag() - b.real() * a.imag();
+    area += cr, m += cr * (a + b);
+  }
+  if (std::abs(area) < 1e-300) throw InputError("section", "has no wetted area below the calm surface");
+  return m / (3 * area);
+}
+
+Record runPrescribedViscous(const SectionFlow& flow, vortex::StationVortices& vort, const Contour& body,
+                            const MotionHistory& motion, double t_end, double dt, const std::vector<double>& probes) {
+  Record rec;
+  std::vector<std::size_t> at;
+  for (double y : probes) at.push_back(flow.surfaceIndexNear(y)), rec.probe_y.push_back(flow.surfaceY(at.back()));
+  rec.probe.resize(probes.size());
+  const auto m = static_cast<Eigen::Index>(flow.surfaceSize());
+  Eigen::VectorXd eta = Eigen::VectorXd::Zero(m), phi = Eigen::VectorXd::Zero(m);
+  const int steps = static_cast<int>(std::lround(t_end / dt));
+  for (int n = 0; n < steps; ++n) {
+    const double t = n * dt;
+    auto rate = [&](double u, const Eigen::VectorXd& e, const Eigen::VectorXd& p, Eigen::VectorXd& de, Eigen::VectorXd& dp) {
+      const auto ev = flow.evaluate(t + u * dt, e, p, motion(t + u * dt).v);
+      de = ev.deta, dp = ev.dphi;
+    };
+    Eigen::VectorXd e1, p1, e2, p2, e3, p3, e4, p4;
+    rate(0, eta, phi, e1, p1);
+    rate(0.5, eta + 0.5 * dt * e1, phi + 0.5 * dt * p1, e2, p2);
+    rate(0.5, eta + 0.5 * dt * e2, phi + 0.5 * dt * p2, e3, p3);
+    rate(1, eta + dt * e3, phi + dt * p3, e4, p4);
+    eta += dt / 6 * (e1 + 2 * e2 + 2 * e3 + e4);
+    phi += dt / 6 * (p1 + 2 * p2 + 2 * p3 + p4);
+    if (flow.spec().smooth_every > 0 && (n + 1) % flow.spec().smooth_every == 0) flow.smooth(eta, phi);
+    const Kinematics k1 = motion(t + dt);
+    vort.step(flow, phi, k1.v, &body, dt);
+    if (!vort.hasWallLoad()) continue;  // the first creation: no interval yet
+    // The wall load is the mean over [t, t + dt]: sampled at mid-step.
+    const Kinematics km = motion(t + 0.5 * dt);
+    rec.t.push_back(t + 0.5 * dt);
+    rec.x.push_back(km.x), rec.v.push_back(km.v);
+    rec.hydrodynamic.push_back(vort.wallLoad());
+    rec.hydrostatic.push_back(flow.hydrostatic(km.x));
+    for (std::size_t i = 0; i < at.size(); ++i) rec.probe[i].push_back(eta(static_cast<Eigen::Index>(at[i])));
+  }
+  return rec;
 }
 
 ForcedMotionResult runForcedMotion(const Contour& body, const ForcedMotionSpec& s) {
@@ -86,7 +145,25 @@ ForcedMotionResult runForcedMotion(const Contour& body, const ForcedMotionSpec& 
       probes.push_back(side == 0 ? ymin - dd : ymax + dd);
     }
   const double T = s.period, dt = T / s.steps_per_period;
-  const Record rec = runPrescribed(flow, harmonicMotion(s.mode, s.amplitude, r.omega, s.ramp_cycles * T), s.cycles * T, dt, probes);
+  const MotionHistory motion = harmonicMotion(s.mode, s.amplitude, r.omega, s.ramp_cycles * T);
+  Record rec;
+  if (s.viscous.on) {
+    const Domain& dom = flow.domain();  // the wetted panels (the potential flow has the same domain)
+    double panel = 0;
+    for (std::size_t k = 0; k + 1 < dom.body.size(); ++k) panel += std::abs(dom.z[dom.body[k + 1]] - dom.z[dom.body[k]]);
+    panel /= static_cast<double>(std::max<std::size_t>(1, dom.body.size() - 1));
+    r.core = s.viscous.core > 0 ? s.viscous.core : std::max(panel, std::sqrt(2 * s.viscous.nu * dt));
+    auto vort = std::make_shared<vortex::StationVortices>(s.viscous.nu, r.core, s.rho, s.viscous.seed);
+    vort->setCentre(wettedCentre(body));
+    vort->setMerging(s.viscous.merge_from, 1.0, s.viscous.merge_every);
+    const SectionFlow vflow(&body, f, vort);
+    rec = runPrescribedViscous(vflow, *vort, body, motion, s.cycles * T, dt, probes);
+    r.blobs = vort->positions().size();
+    r.circulation_total = vort->budget().total;
+    r.circulation_created_abs = vort->budget().created_abs;
+  } else {
+    rec = runPrescribed(flow, motion, s.cycles * T, dt, probes);
+  }
 
   for (int j = 0; j < 3; ++j) {
     std::vector<double> fj;

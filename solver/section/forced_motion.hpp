@@ -1,6 +1,7 @@
 #pragma once
 // Forced harmonic motion of a section in the time domain (linear surface), Fourier analysis of the
 // load over whole steady cycles, and the radiated wave energy flux at wave probes.
+#include <cstdint>
 #include <vector>
 
 #include "solver/section/section_flow.hpp"
@@ -35,6 +36,16 @@ struct ForcedMotionSpec {
   double beach_strength = 1.0;      // nu_max / omega
   bool damp_elevation = true;
   int smooth_every = 0;
+  // Viscous mode (issue 4): the random vortex method on the same flow (vortex/station_vortices.hpp);
+  // the load is then the blobs' wall load (pressure from the wall relation + skin friction).
+  struct Viscous {
+    bool on = false;
+    double nu = 1e-6;         // m^2/s
+    double core = 0;          // m; 0: the body panel length (and at least sqrt(2 nu dt))
+    std::uint64_t seed = 1;
+    int merge_every = 5;      // steps; 0: no merging
+    double merge_from = 6;    // cores from the body
+  } viscous;
 };
 
 struct ForcedMotionResult {
@@ -46,6 +57,9 @@ struct ForcedMotionResult {
   double wave_amplitude[2] = {0, 0}; // outgoing wave amplitude at the probes, left (-y) and right (+y)
   double reflection[2] = {0, 0};     // incoming / outgoing amplitude at the probes (beach reflection)
   std::size_t nodes = 0;
+  // Viscous mode: blobs at the end, their total circulation and the total |circulation| created.
+  std::size_t blobs = 0;
+  double circulation_total = 0, circulation_created_abs = 0, core = 0;
 };
 
 // First-harmonic coefficients over the last `cycles` whole periods of a sampled signal:
@@ -59,6 +73,18 @@ std::pair<double, double> fourier(const std::vector<double>& t, const std::vecto
 std::pair<cplx, cplx> separateWaves(const std::vector<double>& d, const std::vector<cplx>& eta_hat, double k);
 
 ForcedMotionResult runForcedMotion(const Contour& body, const ForcedMotionSpec& spec);
+
+namespace vortex {
+class StationVortices;
+}
+// The mean of the contour's points below the calm surface: a point inside a convex wetted part
+// (the blobs' counter-vortex point, station_vortices.hpp).
+cplx wettedCentre(const Contour& body);
+// runPrescribed with the blobs: the same RK4 surface step, then the blobs' step on the flow at
+// t + dt (vort must be the flow's external field). Samples at mid-step: the wall load is the mean
+// over each step (probes then lag half a step, which the first-harmonic fit does not mind).
+Record runPrescribedViscous(const SectionFlow& flow, vortex::StationVortices& vort, const Contour& body,
+                            const MotionHistory& motion, double t_end, double dt, const std::vector<double>& probes);
 
 }  // namespace ssfsrvm::section
 

@@ -5,4 +5,5 @@ target_sources(ssfsrvm_solver PRIVATE
   cylinder.cpp
   oscillating_plate.cpp
   station_vortices.cpp
+  population.cpp
 )

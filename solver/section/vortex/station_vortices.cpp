@@ -1,16 +1,20 @@
 #include "solver/section/vortex/station_vortices.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "solver/fast/velocity.hpp"
 #include "solver/section/loads.hpp"
+#include "solver/section/vortex/population.hpp"
 
 namespace ssfsrvm::section::vortex {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
-constexpr double kSurfaceBand = 3.0;  // cores below the mean surface: no creation above, removal
+// Blobs within kFrameNear body reaches (the largest distance of a wall node from ref) move with the
+// body frame, beyond kFrameFar with the earth frame, blended linearly in between.
+constexpr double kFrameNear = 1.5, kFrameFar = 3.0;
 const std::complex<double> I(0, 1);
 
 // Mirror of p about the line through a, b.
@@ -181,7 +185,7 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
       const double ds = std::abs(dz);
       const cplx N = -I * dz / ds;
       cplx p = 0.5 * (d.z[d.body[k]] + d.z[d.body[k + 1]]) + core_ * N;
-      if (p.imag() > -kSurfaceBand * core_) continue;  // next to the waterline: not created (see the header)
+      if (p.imag() > -surface_band_ * core_) continue;  // next to the waterline: not created (see the header)
       reflect(flow, body, p, p);
       const double g = s[k] * ds / std::erf(1.0);
       z_.push_back(p);
@@ -193,11 +197,26 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
   }
   if (flow.hasBody()) w_after_ = wallPotential(flow, phi, vel);
   if (z_.empty()) return;
-  // 2. Convection (Heun).
+  // 2. Convection (Heun), relative to the body near it: the flow is solved on the section at rest
+  // (the linear model), so positions near the body are body-frame positions. Moving them with the
+  // earth-frame velocity would carry them through the resting wall with the body's normal velocity
+  // (the transpiration of the linear body condition) by up to the motion amplitude.
   const std::vector<cplx> z0 = z_;
+  const cplx ref = flow.spec().ref;
+  double reach = 0;
+  if (flow.hasBody())
+    for (int k : d.body) reach = std::max(reach, std::abs(d.z[k] - ref));
+  auto frame = [&](cplx p) {  // u + i v of the body frame at p, blended to zero away from the body
+    if (!flow.hasBody() || reach <= 0) return cplx(0);
+    const double r = std::abs(p - ref) / reach;
+    const double chi = r <= kFrameNear ? 1.0 : r >= kFrameFar ? 0.0 : (kFrameFar - r) / (kFrameFar - kFrameNear);
+    return chi * (cplx(vel(0), vel(1)) + I * vel(2) * (p - ref));
+  };
   const auto w1 = blobVelocity(flow, flow.solveBoundary(phi, vel));
+  std::vector<cplx> u1(z_.size());
+  for (std::size_t j = 0; j < z_.size(); ++j) u1[j] = std::conj(w1[j]) - frame(z0[j]);
   for (std::size_t j = 0; j < z_.size(); ++j) {
-    cplx p = z0[j] + dt * std::conj(w1[j]);
+    cplx p = z0[j] + dt * u1[j];
     reflect(flow, body, z0[j], p);
     z_[j] = p;
   }
@@ -205,8 +224,8 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
   // 3-4. Convection's corrector, random walk, reflection.
   const double sig = std::sqrt(2 * nu_ * dt);
   for (std::size_t j = 0; j < z_.size(); ++j) {
-    u_[j] = 0.5 * std::conj(w1[j] + w2[j]);
-    cplx p = z0[j] + dt * u_[j];
+    u_[j] = 0.5 * std::conj(w1[j] + w2[j]);  // earth frame: the rate of the blobs' potential
+    cplx p = z0[j] + dt * 0.5 * (u1[j] + std::conj(w2[j]) - frame(z_[j]));
     reflect(flow, body, z0[j], p);
     double a, b;
     walk_.normal2(a, b);
@@ -217,13 +236,13 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
   // 5. Removal in the beaches.
   const double keep = d.half_length - flow.spec().beach.length;
   bool any = false;
-  for (cplx p : z_) any = any || std::abs(p.real()) > keep || p.imag() > -kSurfaceBand * core_;
+  for (cplx p : z_) any = any || std::abs(p.real()) > keep || p.imag() > -surface_band_ * core_;
   std::vector<double> w_kept;
   removal_load_ = Vec3d::Zero();
   if (any && flow.hasBody()) w_kept = wallPotential(flow, phi, vel);
   std::size_t n = 0;
   for (std::size_t j = 0; j < z_.size(); ++j) {
-    if (std::abs(z_[j].real()) > keep || z_[j].imag() > -kSurfaceBand * core_) {
+    if (std::abs(z_[j].real()) > keep || z_[j].imag() > -surface_band_ * core_) {
       budget_.removed += g_[j];
       continue;
     }
@@ -236,6 +255,22 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
     std::vector<double> val(d.size(), 0.0);
     for (std::size_t k = 0; k < d.body.size(); ++k) val[d.body[k]] = (w_gone[k] - w_kept[k]) / dt;
     removal_load_ = rho_ * bodyIntegral(d, val, flow.spec().ref);
+  }
+  // 6. Merging away from the body (the boundary layer and the shed sheets near it stay as they are).
+  ++steps_;
+  if (merge_every_ > 0 && body && steps_ % merge_every_ == 0) {
+    const double from = merge_from_ * core_;
+    const auto& q = body->points;
+    mergeSameSign(z_, g_, merge_cell_ * core_,
+                  [&](cplx p) {
+                    for (std::size_t i = 0, j = q.size() - 1; i < q.size(); j = i++) {
+                      const cplx a(q[j].x(), q[j].y()), ab = cplx(q[i].x(), q[i].y()) - a;
+                      const double u = std::clamp(((p - a) * std::conj(ab)).real() / std::norm(ab), 0.0, 1.0);
+                      if (std::abs(p - (a + u * ab)) < from) return false;
+                    }
+                    return true;
+                  },
+                  &u_);
   }
   budget_.total = 0;
   for (double g : g_) budget_.total += g;

@@ -86,6 +86,12 @@ public:
   // Diagnostic: the part of the next wall load that is the removal (surface band, beaches) of this step.
   const Vec3d& removalLoad() const { return removal_load_; }
 
+  // Population control: every `every` steps, same-sign blobs farther than `from` cores from the
+  // body are merged in cells of `cell` cores (population.hpp); every <= 0 switches it off.
+  void setMerging(double from, double cell, int every) { merge_from_ = from, merge_cell_ = cell, merge_every_ = every; }
+  // The shear-free surface band, in cores below z = 0: no creation above it, blobs entering it are removed.
+  void setSurfaceBand(double cores) { surface_band_ = cores; }
+
   const std::vector<cplx>& positions() const { return z_; }
   const std::vector<double>& circulations() const { return g_; }
   double core() const { return core_; }
@@ -111,6 +117,9 @@ private:
   Vec3d wall_load_ = Vec3d::Zero(), removal_load_ = Vec3d::Zero();
   bool has_wall_load_ = false;
   double mismatch_ = 0;
+  double merge_from_ = 6, merge_cell_ = 1, surface_band_ = 3;
+  int merge_every_ = 5;
+  long steps_ = 0;
 };
 
 }  // namespace ssfsrvm::section::vortex

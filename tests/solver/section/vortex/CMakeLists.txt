@@ -1,7 +1,7 @@
 # The random vortex method (solver/section/vortex): fast checks by default, the ensembles against
 # published data in a second executable labelled validation.
 ssfsrvm_add_gtest(test_solver_section_vortex
-  SOURCES test_random_walk.cpp test_mapped_rvm.cpp test_station_vortices.cpp
+  SOURCES test_random_walk.cpp test_mapped_rvm.cpp test_station_vortices.cpp test_population.cpp test_forced_viscous.cpp
   LIBS ssfsrvm_solver)
 target_include_directories(test_solver_section_vortex PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 

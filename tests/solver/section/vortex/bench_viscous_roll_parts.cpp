@@ -1,5 +1,5 @@
 // The parts of the viscous wall load in the forced roll of Ikeda's rectangle A (viscous_roll.hpp).
-// Not a test (`--target bench_viscous_roll_parts`). Args: panels steps_per_period cycles seed amp_rad.
+// Not a test (`--target bench_viscous_roll_parts`). Args: panels steps_per_period cycles seed amp_rad surface_band_cores smooth_every.
 #include <cstdlib>
 #include <fmt/format.h>
 
@@ -14,7 +14,9 @@ int main(int argc, char** argv) {
   const int cycles = argc > 3 ? std::atoi(argv[3]) : 3;
   const unsigned long seed = argc > 4 ? std::strtoul(argv[4], nullptr, 10) : 1;
   const double amp = argc > 5 ? std::atof(argv[5]) : 0.23;
-  const auto r = ssfsrvm::section::test::viscousRoll(panels, per, cycles, seed, amp);
+  const double band = argc > 6 ? std::atof(argv[6]) : 3.0;
+  const int smooth = argc > 7 ? std::atoi(argv[7]) : 10;
+  const auto r = ssfsrvm::section::test::viscousRoll(panels, per, cycles, seed, amp, band, smooth);
   fmt::print("panels {} per {} cycles {} seed {} amp {} core {:.4f}: A44 wall {:.5f}, potential {:.5f}; B44 wall {:.4f}, potential {:.4f}, -rho phi_t with "
              "blobs {:.4f}, removal part of wall {:.4f}, power {:.4g} W/m; blobs {}, total {:.4g}, removed {:.4g}, "
              "created |G| {:.4g}, circuit {:.4g}\n",

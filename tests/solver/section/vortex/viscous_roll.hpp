@@ -18,7 +18,8 @@ struct ViscousRoll {
   vortex::StationVortexBudget budget;
 };
 
-inline ViscousRoll viscousRoll(int panels, int per, int cycles, std::uint64_t seed, double amp) {
+inline ViscousRoll viscousRoll(int panels, int per, int cycles, std::uint64_t seed, double amp, double band = 3,
+                               int smooth_every = 10) {
   ViscousRoll out;
   for (int visc = 0; visc < 2; ++visc) {
     const double T = 2 * M_PI / (0.751 / std::sqrt(0.14 / 9.81));
@@ -36,6 +37,7 @@ inline ViscousRoll viscousRoll(int panels, int per, int cycles, std::uint64_t se
     const double core = std::max(0.504 / panels, std::sqrt(2e-6 * dt));
     auto vort = std::make_shared<vortex::StationVortices>(1e-6, core, 1000, seed);
     vort->setCentre({0, -0.056});  // a point inside the body, mid-draft
+    vort->setSurfaceBand(band);
     const SectionFlow flow(&body, f, visc ? vort : nullptr);
     const auto motion = harmonicMotion(2, amp, w, T);
     Eigen::VectorXd eta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(flow.surfaceSize())), phi = eta;
@@ -55,7 +57,7 @@ inline ViscousRoll viscousRoll(int panels, int per, int cycles, std::uint64_t se
       rate(1, eta + dt * e3, phi + dt * p3, e4, p4);
       eta += dt / 6 * (e1 + 2 * e2 + 2 * e3 + e4);
       phi += dt / 6 * (p1 + 2 * p2 + 2 * p3 + p4);
-      if ((n + 1) % 10 == 0) flow.smooth(eta, phi);
+      if (smooth_every > 0 && (n + 1) % smooth_every == 0) flow.smooth(eta, phi);
       const Vec3d pot = 0.5 * (r0 + flow.evaluate(t + dt, eta, phi, k1.v).rest) - flow.addedMass() * (k1.v - k0.v) / dt;
       const Vec3d rem_prev = vort->removalLoad();
       // Without blobs the wall load is the finite difference of phi: the potential flow's load.
