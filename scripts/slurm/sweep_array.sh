@@ -47,6 +47,7 @@ case "${1:-task}" in
   task)
     : "${SLURM_ARRAY_TASK_ID:?run by sbatch as an array task (or use: submit, merge)}"
     export OMP_NUM_THREADS=${SLURM_CPUS_PER_TASK:-${OMP_NUM_THREADS:-1}}
+    export SSFSRVM_MPI_INIT=0  # one process per task: no MPI start-up under srun (nor its PMI needs)
     exec $SRUN "$SSFSRVM" sweep "$CASE" $VARY --index "$SLURM_ARRAY_TASK_ID" --quiet --out "$OUT"
     ;;
   *)

@@ -16,11 +16,15 @@ namespace {
 
 bool g_initialised_here = false;
 
+// SSFSRVM_MPI_INIT=1 forces MPI on, =0 keeps it off even under a launcher (a one-task job step of a
+// Slurm array, where an MPI without Slurm's PMI support would fail to start).
 bool launchedByMpi() {
+  const char* force = std::getenv("SSFSRVM_MPI_INIT");
+  if (force && std::strcmp(force, "0") == 0) return false;
+  if (force && std::strcmp(force, "1") == 0) return true;
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE", "MPI_LOCALNRANKS"})
     if (std::getenv(v)) return true;
-  const char* force = std::getenv("SSFSRVM_MPI_INIT");
-  return force && std::strcmp(force, "1") == 0;
+  return false;
 }
 
 void check(int rc, const char* what) {

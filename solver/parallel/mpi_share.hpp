@@ -30,7 +30,8 @@ namespace ssfsrvm::parallel {
 
 // MPI start-up and shut-down for a program. MPI is initialised only when the process was started
 // by an MPI launcher (mpirun, mpiexec, srun: their environment variables) or SSFSRVM_MPI_INIT=1,
-// so the same binary run by hand is one process without the MPI start-up cost.
+// so the same binary run by hand is one process without the MPI start-up cost; SSFSRVM_MPI_INIT=0
+// keeps it off under a launcher too.
 class MpiSession {
 public:
   MpiSession(int& argc, char**& argv);
