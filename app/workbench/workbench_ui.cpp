@@ -346,8 +346,33 @@ UiRequests WorkbenchUi::draw(const std::shared_ptr<const cases::RunSnapshot>& sh
     const render::Rgba under = render::FigureRenderer::backdropColour();
     const render::Rgba c{bg.x * bg.w + under.r * (1.f - bg.w), bg.y * bg.w + under.g * (1.f - bg.w),
                          bg.z * bg.w + under.b * (1.f - bg.w), 1.f};
-    for (const render::RectF* p : {&rects_.run, &rects_.kase, &rects_.section, &rects_.traces, &rects_.results})
-      figureRenderer_.fillRect(*p, c, fbWidth, fbHeight);
+    // One clear of the whole frame (llvmpipe's fast path) to the panels' colour, then the
+    // backdrop back into what no panel covers: the margins and the transparent hull panel.
+    figureRenderer_.fillRect({0.f, 0.f, W, H}, c, fbWidth, fbHeight);
+    const std::array<const render::RectF*, 5> panels{&rects_.run, &rects_.kase, &rects_.section, &rects_.traces, &rects_.results};
+    std::vector<float> xs{0.f, W}, ys{0.f, H};
+    for (const render::RectF* p : panels) xs.insert(xs.end(), {p->x, p->x + p->w}), ys.insert(ys.end(), {p->y, p->y + p->h});
+    std::sort(xs.begin(), xs.end());
+    std::sort(ys.begin(), ys.end());
+    xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+    ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
+    for (std::size_t j = 0; j + 1 < ys.size(); ++j) {
+      const float cy = 0.5f * (ys[j] + ys[j + 1]);
+      for (std::size_t i = 0; i + 1 < xs.size();) {
+        auto covered = [&](std::size_t k) {
+          const float cx = 0.5f * (xs[k] + xs[k + 1]);
+          return std::any_of(panels.begin(), panels.end(), [&](const render::RectF* p) { return p->contains(cx, cy); });
+        };
+        if (covered(i)) {
+          ++i;
+          continue;
+        }
+        std::size_t k = i;
+        while (k + 2 < xs.size() && !covered(k + 1)) ++k;  // a run of uncovered cells along the row
+        figureRenderer_.fillRect({xs[i], ys[j], xs[k + 1] - xs[i], ys[j + 1] - ys[j]}, under, fbWidth, fbHeight);
+        i = k + 1;
+      }
+    }
   }
   ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0, 0, 0, 0));
   ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.f);
