@@ -48,7 +48,7 @@ void fillConvex(ImDrawList* dl, const Vtx* p, int n, ImU32 col, ImVec2 uv) {
 }
 
 void fillTriangleBands(ImDrawList* dl, const Vtx tri[3], const ContourLevels& lv, const std::vector<ImU32>& cols,
-                       ImVec2 uv) {
+                       ImVec2 uv, int skip) {
   const float lo = std::min({tri[0].v, tri[1].v, tri[2].v});
   const float hi = std::max({tri[0].v, tri[1].v, tri[2].v});
   const float w = 2.f * lv.vmax / static_cast<float>(lv.bands);
@@ -57,7 +57,7 @@ void fillTriangleBands(ImDrawList* dl, const Vtx tri[3], const ContourLevels& lv
   };
   const int b0 = bandOf(lo), b1 = bandOf(hi);
   if (b0 == b1) {
-    fillConvex(dl, tri, 3, cols[static_cast<std::size_t>(b0)], uv);
+    if (b0 != skip) fillConvex(dl, tri, 3, cols[static_cast<std::size_t>(b0)], uv);
     return;
   }
   Vtx bufA[8], bufB[8];
@@ -72,7 +72,7 @@ void fillTriangleBands(ImDrawList* dl, const Vtx tri[3], const ContourLevels& lv
       n = clipPolygon(poly, n, lv.edge(b + 1), false, bufB);
       poly = bufB;
     }
-    fillConvex(dl, poly, n, cols[static_cast<std::size_t>(b)], uv);
+    if (b != skip) fillConvex(dl, poly, n, cols[static_cast<std::size_t>(b)], uv);
   }
 }
 
@@ -107,7 +107,14 @@ Rgba ContourLevels::colour(int b) const {
   return divergingColour(2.f * c - 1.f);
 }
 
-void drawFilledContours(ImDrawList* dl, const PlotFrame& f, const ScalarGrid& g, const ContourLevels& lvIn) {
+ImVec4 contourArea(const PlotFrame& f, const ScalarGrid& g) {
+  if (g.nx < 2 || g.ny < 2) return ImVec4(0, 0, 0, 0);
+  const float xa = std::max(f.min.x, f.sx(g.x0 + 0.5 * g.dx)), xb = std::min(f.max.x, f.sx(g.x0 + (g.nx - 0.5) * g.dx));
+  const float ya = std::max(f.min.y, f.sy(g.y0 + (g.ny - 0.5) * g.dy)), yb = std::min(f.max.y, f.sy(g.y0 + 0.5 * g.dy));
+  return ImVec4(xa, ya, std::max(xa, xb), std::max(ya, yb));
+}
+
+void drawFilledContours(ImDrawList* dl, const PlotFrame& f, const ScalarGrid& g, const ContourLevels& lvIn, bool skipMiddle) {
   if (g.nx < 2 || g.ny < 2 || g.v.size() < static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny)) return;
   ContourLevels lv = lvIn;
   lv.bands = std::max(2, lv.bands);
@@ -123,6 +130,7 @@ void drawFilledContours(ImDrawList* dl, const PlotFrame& f, const ScalarGrid& g,
   for (int i = 0; i < g.nx; ++i) xs[static_cast<std::size_t>(i)] = f.sx(g.x0 + (i + 0.5) * g.dx);
   for (int j = 0; j < g.ny; ++j) ys[static_cast<std::size_t>(j)] = f.sy(g.y0 + (j + 0.5) * g.dy);
   const float w = 2.f * lv.vmax / static_cast<float>(lv.bands);
+  const int skip = skipMiddle && lv.bands % 2 == 1 ? lv.bands / 2 : -1;
   auto bandOf = [&](float v) { return std::clamp(static_cast<int>(std::floor((v + lv.vmax) / w)), 0, lv.bands - 1); };
   // Cells whose four corners lie in one band are merged into one quad per run along the row:
   // most of a vorticity field is the quiet middle band, and the rasteriser (llvmpipe on these
@@ -140,7 +148,7 @@ void drawFilledContours(ImDrawList* dl, const PlotFrame& f, const ScalarGrid& g,
         const float x0 = xs[static_cast<std::size_t>(i)], x1 = xs[static_cast<std::size_t>(k + 1)];
         const float y0 = ys[static_cast<std::size_t>(j)], y1 = ys[static_cast<std::size_t>(j + 1)];
         const Vtx quad[4] = {{x0, y0, 0.f}, {x1, y0, 0.f}, {x1, y1, 0.f}, {x0, y1, 0.f}};
-        fillConvex(dl, quad, 4, cols[static_cast<std::size_t>(band)], uv);
+        if (band != skip) fillConvex(dl, quad, 4, cols[static_cast<std::size_t>(band)], uv);
         i = k;
         continue;
       }
@@ -150,8 +158,8 @@ void drawFilledContours(ImDrawList* dl, const PlotFrame& f, const ScalarGrid& g,
       const Vtx d{xs[static_cast<std::size_t>(i)], ys[static_cast<std::size_t>(j + 1)], g.at(i, j + 1)};
       const Vtx t1[3] = {a, b, c};
       const Vtx t2[3] = {a, c, d};
-      fillTriangleBands(dl, t1, lv, cols, uv);
-      fillTriangleBands(dl, t2, lv, cols, uv);
+      fillTriangleBands(dl, t1, lv, cols, uv, skip);
+      fillTriangleBands(dl, t2, lv, cols, uv, skip);
     }
   }
   dl->PopClipRect();
@@ -256,9 +264,12 @@ PlotFrame drawSectionFlow(ImDrawList* dl, ImVec2 pmin, ImVec2 pmax, const Sectio
   ContourLevels lv = fig.levels;
   if (!(lv.vmax > 0.f)) lv.vmax = symmetricRange(fig.omega.v);
   const float legendW = fig.show_contours ? colourLegendWidth(lv, fonts) : 0.f;
+  const ScalarGrid& g = fig.omega;
+  const bool hole = fig.show_contours && fig.middle_band_filled && lv.bands % 2 == 1 && g.nx >= 2 && g.ny >= 2;
+  const std::array<double, 4> area{g.x0 + 0.5 * g.dx, g.x0 + (g.nx - 0.5) * g.dx, g.y0 + 0.5 * g.dy, g.y0 + (g.ny - 0.5) * g.dy};
   const PlotFrame f = drawPlotAxes(dl, pmin, pmax, fig.title, "y [m]", "z [m]", fig.y0, fig.y1, fig.z0, fig.z1, fonts,
-                                   true, true, legendW, fig.opaque_fill);
-  if (fig.show_contours) drawFilledContours(dl, f, fig.omega, lv);
+                                   true, true, legendW, fig.opaque_fill, hole ? &area : nullptr);
+  if (fig.show_contours) drawFilledContours(dl, f, fig.omega, lv, hole);
 
   dl->PushClipRect(f.min, f.max, true);
   // Air above the free surface is left white-ish so the surface reads as a boundary.

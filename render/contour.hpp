@@ -38,7 +38,13 @@ struct ContourLevels {
 /// Filled contours: each cell is split into two triangles on which the field is linear, and
 /// every triangle is cut into the parts between successive levels (exact band boundaries).
 /// Values beyond +-vmax take the end bands. Drawn without anti-aliasing so bands tile exactly.
-void drawFilledContours(ImDrawList* dl, const PlotFrame& frame, const ScalarGrid& grid, const ContourLevels& levels);
+/// `skipMiddle`: the middle band (odd `bands`) is left out, for an area already filled with its
+/// colour (see SectionFlowFigure::middle_band_filled).
+void drawFilledContours(ImDrawList* dl, const PlotFrame& frame, const ScalarGrid& grid, const ContourLevels& levels,
+                        bool skipMiddle = false);
+/// The area the filled contours cover (between the first and last cell centres) in display
+/// units, within the frame's data area: (min x, min y, max x, max y).
+ImVec4 contourArea(const PlotFrame& frame, const ScalarGrid& grid);
 
 /// Vertical colour bar with tick labels, in [pmin, pmax] (the bar takes the left part).
 void drawColourLegend(ImDrawList* dl, ImVec2 pmin, ImVec2 pmax, const ContourLevels& levels,
@@ -58,6 +64,10 @@ struct SectionFlowFigure {
   bool show_contours = true;
   bool show_blobs = true;
   bool opaque_fill = true;  // see LinePlot::opaque_fill
+  /// The caller fills contourArea(frame, omega) with levels.colour(bands / 2) itself (a GL clear
+  /// costs a software rasteriser far less than the quads): the quiet middle band and the grid
+  /// lines under it are not drawn. Only with an odd band count.
+  bool middle_band_filled = false;
   std::string legend_label = "[1/s]";  // the title says what
 };
 

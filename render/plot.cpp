@@ -135,7 +135,8 @@ bool seriesRange(const std::vector<PlotSeries>& series, double xlo, double xhi, 
 
 PlotFrame drawPlotAxes(ImDrawList* dl, ImVec2 pmin, ImVec2 pmax, const std::string& title, const std::string& xLabel,
                        const std::string& yLabel, double x0, double x1, double y0, double y1, const UiFonts& fonts,
-                       bool equalScale, bool xTickLabels, float rightReserve, bool opaqueFill) {
+                       bool equalScale, bool xTickLabels, float rightReserve, bool opaqueFill,
+                       const std::array<double, 4>* gridHole) {
   const float s = fonts.scale;
   ImFont* font = regularFont(fonts);
   ImFont* bold = boldFont(fonts);
@@ -187,8 +188,30 @@ PlotFrame drawPlotAxes(ImDrawList* dl, ImVec2 pmin, ImVec2 pmax, const std::stri
   dl->PushClipRect(f.min, f.max, true);
   const std::vector<double> xt = ticks(f.x0, f.x1, xStep);
   const std::vector<double> yt = ticks(f.y0, f.y1, yStep);
-  for (double v : xt) dl->AddLine(ImVec2(std::round(f.sx(v)), f.min.y), ImVec2(std::round(f.sx(v)), f.max.y), kGrid, 1.f);
-  for (double v : yt) dl->AddLine(ImVec2(f.min.x, std::round(f.sy(v))), ImVec2(f.max.x, std::round(f.sy(v))), kGrid, 1.f);
+  // A grid line that crosses the hole is drawn in its two parts outside it.
+  float hx0 = 0, hx1 = -1, hy0 = 0, hy1 = -1;
+  if (gridHole != nullptr) {
+    hx0 = std::round(f.sx((*gridHole)[0])), hx1 = std::round(f.sx((*gridHole)[1]));
+    hy0 = std::round(f.sy((*gridHole)[3])), hy1 = std::round(f.sy((*gridHole)[2]));
+  }
+  auto vline = [&](float x, float ya, float yb) {
+    if (x >= hx0 && x <= hx1 && hy1 > hy0) {
+      if (hy0 > ya) dl->AddLine(ImVec2(x, ya), ImVec2(x, std::min(hy0, yb)), kGrid, 1.f);
+      if (hy1 < yb) dl->AddLine(ImVec2(x, std::max(hy1, ya)), ImVec2(x, yb), kGrid, 1.f);
+    } else {
+      dl->AddLine(ImVec2(x, ya), ImVec2(x, yb), kGrid, 1.f);
+    }
+  };
+  auto hline = [&](float y, float xa, float xb) {
+    if (y >= hy0 && y <= hy1 && hx1 > hx0) {
+      if (hx0 > xa) dl->AddLine(ImVec2(xa, y), ImVec2(std::min(hx0, xb), y), kGrid, 1.f);
+      if (hx1 < xb) dl->AddLine(ImVec2(std::max(hx1, xa), y), ImVec2(xb, y), kGrid, 1.f);
+    } else {
+      dl->AddLine(ImVec2(xa, y), ImVec2(xb, y), kGrid, 1.f);
+    }
+  };
+  for (double v : xt) vline(std::round(f.sx(v)), f.min.y, f.max.y);
+  for (double v : yt) hline(std::round(f.sy(v)), f.min.x, f.max.x);
   if (f.y0 < 0.0 && f.y1 > 0.0 && !equalScale)
     dl->AddLine(ImVec2(f.min.x, std::round(f.sy(0.0))), ImVec2(f.max.x, std::round(f.sy(0.0))), kZero, 1.f);
   dl->PopClipRect();

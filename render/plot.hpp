@@ -8,6 +8,7 @@
 
 #include <imgui.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -61,10 +62,11 @@ bool seriesRange(const std::vector<PlotSeries>& series, double xlo, double xhi, 
 
 /// Draws a card with title, axes (ticks, grid, labels) for the given range and returns the
 /// data area. `equalScale`: metres per pixel equal on both axes (the range is widened to fit).
+/// `gridHole` (x0, x1, y0, y1 in data units): no grid lines there (an area filled by other means).
 PlotFrame drawPlotAxes(ImDrawList* dl, ImVec2 pmin, ImVec2 pmax, const std::string& title,
                        const std::string& xLabel, const std::string& yLabel, double x0, double x1, double y0,
                        double y1, const UiFonts& fonts, bool equalScale = false, bool xTickLabels = true,
-                       float rightReserve = 0.f, bool opaqueFill = true);
+                       float rightReserve = 0.f, bool opaqueFill = true, const std::array<double, 4>* gridHole = nullptr);
 
 /// Draws the curves of `plot` (decimated to min/max per pixel column when dense) into `frame`.
 void drawPlotSeries(ImDrawList* dl, const PlotFrame& frame, const std::vector<PlotSeries>& series,

@@ -379,7 +379,7 @@ UiRequests WorkbenchUi::draw(const std::shared_ptr<const cases::RunSnapshot>& sh
   drawHullPanel(snap, fbWidth, fbHeight);
   drawRunPanel(snap, status, req);
   drawCasePanel(status);
-  drawSectionPanel(snap);
+  drawSectionPanel(snap, fbWidth, fbHeight);
   results_.update(snap);  // cheap per frame: re-analyses by cycles, polls the Ikeda job
   drawTracesPanel(snap);
   drawResultsPanel();
@@ -741,7 +741,7 @@ void WorkbenchUi::drawHullEditor(cases::ParamTable& table, bool locked) {
   else ImGui::TextDisabled("edits show in the 3-D view; Start runs them");
 }
 
-void WorkbenchUi::drawSectionPanel(const cases::RunSnapshot* liveSnap) {
+void WorkbenchUi::drawSectionPanel(const cases::RunSnapshot* liveSnap, int fbWidth, int fbHeight) {
   placeWindow(rects_.section);
   if (ImGui::Begin("Section flow  \xC2\xB7  seen from ahead, +y (port) to the right###Section", nullptr,
                    kPanel | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
@@ -817,7 +817,13 @@ void WorkbenchUi::drawSectionPanel(const cases::RunSnapshot* liveSnap) {
         f.levels.vmax = std::max(vmax_, 1e-6f);
       }
       f.levels.bands = bands_;
-      render::drawSectionFlow(dl, p0, p1, f, fonts_);
+      // The quiet middle band (most of the view) by a GL clear, the other bands by ImGui on top.
+      f.middle_band_filled = f.show_contours && bands_ % 2 == 1;
+      const render::PlotFrame frame = render::drawSectionFlow(dl, p0, p1, f, fonts_);
+      if (f.middle_band_filled) {
+        const ImVec4 a = render::contourArea(frame, f.omega);
+        figureRenderer_.fillRect({a.x, a.y, a.z - a.x, a.w - a.y}, f.levels.colour(bands_ / 2), fbWidth, fbHeight);
+      }
     } else {
       render::drawPlotAxes(dl, p0, p1, "no station yet", "y [m]", "z [m]", -1, 1, -1, 1, fonts_, true);
     }

@@ -121,7 +121,7 @@ class WorkbenchUi {
   void drawHullPanel(const cases::RunSnapshot* snap, int fbWidth, int fbHeight);
   void drawRunPanel(const cases::RunSnapshot* snap, const RunStatus& status, UiRequests& req);
   void drawCasePanel(const RunStatus& status);
-  void drawSectionPanel(const cases::RunSnapshot* snap);
+  void drawSectionPanel(const cases::RunSnapshot* snap, int fbWidth, int fbHeight);
   void drawTracesPanel(const cases::RunSnapshot* snap);
   void drawResultsPanel();
   void drawHullEditor(cases::ParamTable& table, bool locked);
