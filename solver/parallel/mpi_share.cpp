@@ -176,6 +176,12 @@ void MpiStationShare::exchange(const std::vector<long>& ids, std::vector<section
   stats_.bytes_total += stats_.bytes_last;
 }
 
+bool MpiStationShare::agreeStop(bool here) {
+  int mine = here ? 1 : 0, any = 0;
+  check(MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_LOR, impl_->comm), "MPI_Allreduce");
+  return any != 0;
+}
+
 namespace {
 
 class MpiSweepChannel : public cases::SweepChannel {

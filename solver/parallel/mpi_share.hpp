@@ -68,6 +68,10 @@ public:
   int rank() const { return rank_; }
   int size() const { return size_; }
   const ExchangeStats& stats() const { return stats_; }
+  // True on every rank when any rank passes true (a logical-or all-reduce). Called by every rank
+  // at the same step boundary, it lets all ranks stop after the same step on a signal that reached
+  // them at different moments (not wired into the run yet: that needs a hook in the run itself).
+  bool agreeStop(bool here);
 
 private:
   struct Impl;

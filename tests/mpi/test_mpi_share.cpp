@@ -58,6 +58,13 @@ TEST(MpiStationShare, ExchangeFillsEveryPlaneWithItsOwnersLoads) {
   EXPECT_EQ(share.stats().bytes_last, 0.0);  // the last layout has no plane
 }
 
+TEST(MpiStationShare, AgreeStopIsTrueEverywhereWhenOneRankWantsIt) {
+  MpiStationShare share;
+  EXPECT_FALSE(share.agreeStop(false));
+  for (int r = 0; r < share.size(); ++r) EXPECT_TRUE(share.agreeStop(share.rank() == r)) << "rank " << r << " asked";
+  EXPECT_TRUE(share.agreeStop(true));
+}
+
 int main(int argc, char** argv) {
   ssfsrvm::parallel::MpiSession mpi(argc, argv);
   ::testing::InitGoogleTest(&argc, argv);
