@@ -92,10 +92,6 @@ bool sameLoops(const std::vector<Contour>& a, const std::vector<Contour>& b) {
 class FlowStation final : public StationModel {
 public:
   explicit FlowStation(const StationSpec& spec) : spec_(spec) {
-    if (spec.viscous)
-      throw InputError("station viscous",
-                       "the random vortex method in the free-surface station is not validated: its eddy damping "
-                       "is 80% short of Ikeda's (solver/section/README.md, issue 4); use viscous = false");
     if (spec.viscous && !(spec.nu > 0)) throw InputError("station nu", fmt::format("must be positive ({})", spec.nu));
     if (spec.viscous && spec.core < 0) throw InputError("station core", fmt::format("must be >= 0 ({})", spec.core));
     rebuild(nullptr);
@@ -160,13 +156,11 @@ public:
         core = std::max(len / static_cast<double>(d.body.size() - 1), std::sqrt(2 * spec_.nu * spec_.dt));
       }
       vortices_ = std::make_shared<vortex::StationVortices>(spec_.nu, core, spec_.flow.rho, spec_.seed);
-      // Counter-vortex point: the mean of the wetted contour's points below z = 0 (kept for the run:
-      // moving it would move the field's branch cuts under the surface state).
-      cplx c = 0;
-      int cnt = 0;
-      for (const auto& p : body_->points)
-        if (p.y() < 0) c += cplx(p.x(), p.y()), ++cnt;
-      vortices_->setCentre(c / static_cast<double>(std::max(cnt, 1)));
+      // Counter-vortex point: the wetted part's centroid (kept for the run: moving it would move the
+      // field's branch cuts under the surface state).
+      centre_ = vortex::wettedCentroid(*body_);
+      vortices_->setCentre(centre_);
+      vortices_->setMerging(6, 1, 5);
     }
     rebuild(body_ ? &*body_ : nullptr);
     if (body_ && !dt_checked_) {
@@ -290,7 +284,7 @@ public:
       v.core = vortices_->core();
       v.kernel = BlobKernel::Gaussian;
       for (std::size_t j = 0; j < vortices_->positions().size(); ++j) {
-        const auto p = vortices_->positions()[j];
+        const auto p = vortices_->earthPosition(vortices_->positions()[j], x_);
         v.blobs.push_back({p.real(), p.imag(), vortices_->circulations()[j]});
         v.circulation_total += vortices_->circulations()[j];
       }
@@ -301,10 +295,13 @@ public:
   std::size_t blobCount() const override { return vortices_ ? vortices_->positions().size() : 0; }
 
   void save(CheckpointWriter& w) const override {
-    // The vortex state (station_vortices) has no checkpoint yet; the viscous mode is refused anyway.
-    if (vortices_) throw std::logic_error("the viscous flow station cannot be checkpointed yet");
     w.tag("flow-station");
     w.u64(spec_.seed);
+    w.boolean(vortices_ != nullptr);
+    if (vortices_) {
+      w.f64(vortices_->core()), w.f64(centre_.real()), w.f64(centre_.imag());
+      vortices_->save(w);
+    }
     saveContours(w, loops_);
     w.f64(spec_.flow.ref.real()), w.f64(spec_.flow.ref.imag());
     saveOptional(w, body_);
@@ -323,6 +320,17 @@ public:
   void restore(CheckpointReader& r) override {
     r.expect("flow-station");
     if (r.u64() != spec_.seed) r.fail("a flow station of another seed");
+    if (r.boolean()) {
+      if (!spec_.viscous) r.fail("a viscous flow station restored into an inviscid one");
+      const double core = r.f64(), cr = r.f64(), ci = r.f64();
+      centre_ = cplx(cr, ci);
+      vortices_ = std::make_shared<vortex::StationVortices>(spec_.nu, core, spec_.flow.rho, spec_.seed);
+      vortices_->setCentre(centre_);
+      vortices_->setMerging(6, 1, 5);
+      vortices_->restore(r);
+    } else if (spec_.viscous && vortices_) {
+      r.fail("an inviscid flow station restored into a viscous one");
+    }
     loops_ = restoreContours(r);
     const double re = r.f64();
     spec_.flow.ref = cplx(re, r.f64());
@@ -349,6 +357,7 @@ private:
 
   StationSpec spec_;
   std::shared_ptr<vortex::StationVortices> vortices_;  // viscous mode, from the first section with a body
+  cplx centre_ = 0;                                     // the vortices' counter-vortex point
   std::unique_ptr<SectionFlow> flow_;
   std::vector<Contour> loops_;
   std::optional<Contour> body_, rate_from_;

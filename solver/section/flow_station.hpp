@@ -17,10 +17,9 @@
 // rate of change of that deformation velocity is not put into the acceleration potential (phi_t's
 // body condition): the pressure of a steadily deforming section is right, the transient of its
 // onset is not.
-// Viscous mode (StationSpec::viscous): makeFlowStation throws InputError. The wiring to
-// vortex/station_vortices is in place behind that check (the wall-pressure load of the last step in
-// rest), but its eddy damping in a forced roll of Ikeda's section A is 0.15 N m s/m against the
-// data's 0.77 (solver/section/README.md, "Not done (issue 4)").
+// Viscous mode (StationSpec::viscous): the blobs of vortex/station_vortices; rest carries their
+// wall-pressure load of the last step (half a step late). Not validated: its eddy damping in a
+// forced roll of Ikeda's section A is about 0.4 N m s/m against the data's 0.77 (solver/section/README.md).
 // Loops: one loop piercing the surface is the body; loops entirely above z = 0 are dry and only
 // drawn; a submerged loop or a second piercing loop throws InputError (the Cauchy domain has one
 // body chain).

@@ -41,27 +41,6 @@ std::pair<cplx, cplx> separateWaves(const std::vector<double>& d, const std::vec
   return {x(0), x(1)};
 }
 
-cplx wettedCentre(const Contour& body) {
-  // The area centroid of the part below z = 0 (the contour clipped by the half plane): inside a
-  // convex wetted part, unlike the mean of the points, which crowd where the contour is refined.
-  std::vector<cplx> clip;
-  const auto& q = body.points;
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    const cplx a(q[i].x(), q[i].y()), b(q[(i + 1) % q.size()].x(), q[(i + 1) % q.size()].y());
-    if (a.imag() <= 0) clip.push_back(a);
-    if ((a.imag() < 0) != (b.imag() < 0) && a.imag() != b.imag()) clip.push_back(a + (b - a) * (-a.imag() / (b.imag() - a.imag())));
-  }
-  double area = 0;
-  cplx m = 0;
-  for (std::size_t i = 0; i < clip.size(); ++i) {
-    const cplx a = clip[i], b = clip[(i + 1) % clip.size()];
-    const double cr = a.real() * b.imag() - b.real() * a.imag();
-    area += cr, m += cr * (a + b);
-  }
-  if (std::abs(area) < 1e-300) throw InputError("section", "has no wetted area below the calm surface");
-  return m / (3 * area);
-}
-
 Record runPrescribedViscous(const SectionFlow& flow, vortex::StationVortices& vort, const Contour& body,
                             const MotionHistory& motion, double t_end, double dt, const std::vector<double>& probes) {
   Record rec;
@@ -154,7 +133,7 @@ ForcedMotionResult runForcedMotion(const Contour& body, const ForcedMotionSpec& 
     panel /= static_cast<double>(std::max<std::size_t>(1, dom.body.size() - 1));
     r.core = s.viscous.core > 0 ? s.viscous.core : std::max(panel, std::sqrt(2 * s.viscous.nu * dt));
     auto vort = std::make_shared<vortex::StationVortices>(s.viscous.nu, r.core, s.rho, s.viscous.seed);
-    vort->setCentre(wettedCentre(body));
+    vort->setCentre(vortex::wettedCentroid(body));
     vort->setMerging(s.viscous.merge_from, 1.0, s.viscous.merge_every);
     const SectionFlow vflow(&body, f, vort);
     rec = runPrescribedViscous(vflow, *vort, body, motion, s.cycles * T, dt, probes);

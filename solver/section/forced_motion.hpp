@@ -77,9 +77,6 @@ ForcedMotionResult runForcedMotion(const Contour& body, const ForcedMotionSpec& 
 namespace vortex {
 class StationVortices;
 }
-// The mean of the contour's points below the calm surface: a point inside a convex wetted part
-// (the blobs' counter-vortex point, station_vortices.hpp).
-cplx wettedCentre(const Contour& body);
 // runPrescribed with the blobs: the same RK4 surface step, then the blobs' step on the flow at
 // t + dt (vort must be the flow's external field). Samples at mid-step: the wall load is the mean
 // over each step (probes then lag half a step, which the first-harmonic fit does not mind).

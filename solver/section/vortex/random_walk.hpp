@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <random>
 
+#include "solver/common/checkpoint.hpp"
+
 namespace ssfsrvm::section::vortex {
 
 class RandomWalk {
@@ -13,6 +15,8 @@ public:
   // Two independent standard normal deviates.
   void normal2(double& a, double& b);
   std::uint64_t draws() const { return draws_; }
+  void save(CheckpointWriter& w) const { w.engine(gen_), w.u64(draws_); }
+  void restore(CheckpointReader& r) { r.engine(gen_), draws_ = r.u64(); }
 
 private:
   std::mt19937_64 gen_;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "solver/common/error.hpp"
 #include "solver/fast/velocity.hpp"
 #include "solver/section/loads.hpp"
 #include "solver/section/vortex/population.hpp"
@@ -203,14 +204,11 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
   // (the transpiration of the linear body condition) by up to the motion amplitude.
   const std::vector<cplx> z0 = z_;
   const cplx ref = flow.spec().ref;
-  double reach = 0;
+  ref_ = ref, reach_ = 0;
   if (flow.hasBody())
-    for (int k : d.body) reach = std::max(reach, std::abs(d.z[k] - ref));
+    for (int k : d.body) reach_ = std::max(reach_, std::abs(d.z[k] - ref));
   auto frame = [&](cplx p) {  // u + i v of the body frame at p, blended to zero away from the body
-    if (!flow.hasBody() || reach <= 0) return cplx(0);
-    const double r = std::abs(p - ref) / reach;
-    const double chi = r <= kFrameNear ? 1.0 : r >= kFrameFar ? 0.0 : (kFrameFar - r) / (kFrameFar - kFrameNear);
-    return chi * (cplx(vel(0), vel(1)) + I * vel(2) * (p - ref));
+    return bodyFrameWeight(p) * (cplx(vel(0), vel(1)) + I * vel(2) * (p - ref));
   };
   const auto w1 = blobVelocity(flow, flow.solveBoundary(phi, vel));
   std::vector<cplx> u1(z_.size());
@@ -347,6 +345,87 @@ Vec3d StationVortices::friction(const SectionFlow& flow) const {
     F(2) += r.real() * dF.imag() - r.imag() * dF.real();
   }
   return F;
+}
+
+}  // namespace ssfsrvm::section::vortex
+
+namespace ssfsrvm::section::vortex {
+
+std::complex<double> wettedCentroid(const Contour& body) {
+  using cplx = std::complex<double>;
+  // The area centroid of the part below z = 0 (the contour clipped by the half plane): inside a
+  // convex wetted part, unlike the mean of the points, which crowd where the contour is refined.
+  std::vector<cplx> clip;
+  const auto& q = body.points;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const cplx a(q[i].x(), q[i].y()), b(q[(i + 1) % q.size()].x(), q[(i + 1) % q.size()].y());
+    if (a.imag() <= 0) clip.push_back(a);
+    if ((a.imag() < 0) != (b.imag() < 0) && a.imag() != b.imag()) clip.push_back(a + (b - a) * (-a.imag() / (b.imag() - a.imag())));
+  }
+  double area = 0;
+  cplx m = 0;
+  for (std::size_t i = 0; i < clip.size(); ++i) {
+    const cplx a = clip[i], b = clip[(i + 1) % clip.size()];
+    const double cr = a.real() * b.imag() - b.real() * a.imag();
+    area += cr, m += cr * (a + b);
+  }
+  if (std::abs(area) < 1e-300) throw InputError("section", "has no wetted area below the calm surface");
+  return m / (3 * area);
+}
+
+}  // namespace ssfsrvm::section::vortex
+
+namespace ssfsrvm::section::vortex {
+
+void StationVortices::save(CheckpointWriter& w) const {
+  w.tag("station-vortices");
+  w.f64(nu_), w.f64(core_), w.f64(c_.real()), w.f64(c_.imag());
+  walk_.save(w);
+  w.u64(z_.size());
+  for (std::size_t j = 0; j < z_.size(); ++j) w.f64(z_[j].real()), w.f64(z_[j].imag()), w.f64(u_[j].real()), w.f64(u_[j].imag());
+  w.doubles(g_);
+  w.f64(budget_.created), w.f64(budget_.removed), w.f64(budget_.total), w.f64(budget_.created_abs);
+  w.doubles(w_after_);
+  w.matrix(wall_load_), w.matrix(removal_load_);
+  w.boolean(has_wall_load_);
+  w.f64(mismatch_);
+  w.i64(steps_);
+}
+
+void StationVortices::restore(CheckpointReader& r) {
+  r.expect("station-vortices");
+  const double nu = r.f64(), core = r.f64(), cr = r.f64(), ci = r.f64();
+  if (nu != nu_ || core != core_ || cplx(cr, ci) != c_) r.fail("station vortices of another viscosity, core or centre");
+  walk_.restore(r);
+  const std::size_t n = r.count(4 * 9);
+  z_.resize(n), u_.resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double x = r.f64(), y = r.f64(), ux = r.f64(), uy = r.f64();
+    z_[j] = {x, y}, u_[j] = {ux, uy};
+  }
+  g_ = r.doubles();
+  if (g_.size() != n) r.fail("blob circulations that do not match the positions");
+  budget_.created = r.f64(), budget_.removed = r.f64(), budget_.total = r.f64(), budget_.created_abs = r.f64();
+  w_after_ = r.doubles();
+  r.matrix(wall_load_), r.matrix(removal_load_);
+  has_wall_load_ = r.boolean();
+  mismatch_ = r.f64();
+  steps_ = r.i64();
+}
+
+}  // namespace ssfsrvm::section::vortex
+
+namespace ssfsrvm::section::vortex {
+
+double StationVortices::bodyFrameWeight(cplx p) const {
+  if (reach_ <= 0) return 0;
+  const double r = std::abs(p - ref_) / reach_;
+  return r <= kFrameNear ? 1.0 : r >= kFrameFar ? 0.0 : (kFrameFar - r) / (kFrameFar - kFrameNear);
+}
+
+std::complex<double> StationVortices::earthPosition(cplx p, const Vec3d& x) const {
+  const cplx moved = ref_ + cplx(x(0), x(1)) + std::exp(I * x(2)) * (p - ref_);
+  return p + bodyFrameWeight(p) * (moved - p);
 }
 
 }  // namespace ssfsrvm::section::vortex

@@ -1,9 +1,9 @@
 #pragma once
-// PROTOTYPE: not used yet (flow_station refuses viscous = true). What works (test_station_vortices):
-// the field in the section flow's boundary data; creation that takes the rms slip of a rolling
-// circle from 0.14 to 0.047 m/s; the wall potential's circuit; bit-for-bit repeats. The loads:
-// wallLoad() (the NS wall relation over a step, below) gives positive eddy damping in a forced roll
-// of Ikeda's rectangle A, but 80% short of the data (solver/section/README.md).
+// The viscous mode of flow_station and of section forced --viscous. NOT validated: its eddy damping
+// in a forced roll of Ikeda's rectangle A is 42-55% short of the data (solver/section/README.md).
+// Tests (test_station_vortices, test_forced_viscous): the field in the section flow's boundary data;
+// creation that takes the rms slip of a rolling circle from 0.14 to 0.047 m/s; the wall potential's
+// circuit; bit-for-bit repeats; viscous damping above the potential one.
 //
 // The vortex blobs of one station plane with a free surface (the viscous mode of flow_station):
 // an ExternalField for the section flow (external_field.hpp) plus the random-vortex step.
@@ -22,14 +22,14 @@
 //      one core off the wall along the normal into the fluid, Gamma = u_s ds / erf(1) (the smeared
 //      row with its wall response, as in mapped_rvm.hpp);
 //   2. convection, Heun, with w_p (the Cauchy integral inside, re-solved at the predicted positions)
-//      + w_ext;
+//      + w_ext, minus the body's rigid velocity near the body (body-frame positions, bodyFrameWeight);
 //   3. random walk N(0, 2 nu dt) per coordinate, the station's own generator;
 //   4. reflection: a move that crosses a body segment (thin bilge keels included) or ends inside the
 //      body is mirrored about that segment; walls and bottom mirror; the free surface is shear-free:
 //      no vorticity is created within 3 cores of z = 0, and blobs that come closer than that are
 //      removed, their circulation recorded (the linear surface cannot resolve a vortex at a core's
 //      distance); a blob above -core is first mirrored about z = -core;
-//   5. population: blobs that enter a beach are removed (budget). No merging yet.
+//   5. population: blobs that enter a beach are removed (budget); merging away from the body (setMerging).
 // Loads (the viscous remainder of A_4j; A_jk is the potential one): the outer-flow pressure on the
 // wall from Bernoulli with the slip before creation, -rho u_s^2 / 2 (the boundary-layer
 // approximation dp/dn = 0; -rho phi_t with the field's rate is already in the flow's rest), plus the
@@ -40,11 +40,16 @@
 #include <memory>
 #include <vector>
 
+#include "solver/common/checkpoint.hpp"
 #include "solver/section/external_field.hpp"
 #include "solver/section/section_flow.hpp"
 #include "solver/section/vortex/random_walk.hpp"
 
 namespace ssfsrvm::section::vortex {
+
+// The area centroid of the contour's part below z = 0: a point inside a convex wetted part, where
+// the blobs' counter-vortex goes (StationVortices::setCentre). InputError when nothing is wetted.
+std::complex<double> wettedCentroid(const Contour& body);
 
 struct StationVortexBudget {
   double created = 0, removed = 0, total = 0, created_abs = 0;
@@ -92,6 +97,17 @@ public:
   // The shear-free surface band, in cores below z = 0: no creation above it, blobs entering it are removed.
   void setSurfaceBand(double cores) { surface_band_ = cores; }
 
+  // The whole state (blobs, generator, budget, the wall potential of the last creation), for
+  // checkpoints: restored into a station of the same nu, core and centre, it continues bit for bit.
+  void save(CheckpointWriter& w) const;
+  void restore(CheckpointReader& r);
+
+  // Positions are body-frame positions near the body (step()): 1 within kFrameNear reaches of the
+  // body, 0 beyond kFrameFar, linear in between; and where a blob at p is in the water when the
+  // body is displaced by x (sway, heave, roll about ref), for drawing it beside the moved body.
+  double bodyFrameWeight(cplx p) const;
+  cplx earthPosition(cplx p, const Vec3d& x) const;
+
   const std::vector<cplx>& positions() const { return z_; }
   const std::vector<double>& circulations() const { return g_; }
   double core() const { return core_; }
@@ -120,6 +136,8 @@ private:
   double merge_from_ = 6, merge_cell_ = 1, surface_band_ = 3;
   int merge_every_ = 5;
   long steps_ = 0;
+  cplx ref_ = 0;
+  double reach_ = 0;  // largest distance of a wall node from ref (set by step())
 };
 
 }  // namespace ssfsrvm::section::vortex

@@ -267,3 +267,44 @@ TEST(ShipCase, ANumericalFaultStopsTheRunAndKeepsTheTraceAndACheckpointOfTheLast
   }
   EXPECT_EQ(bytesOf(out / "traces.csv"), bytesOf(ref / "traces.csv"));
 }
+
+TEST(ShipCase, AViscousRunShedsBlobsAndResumesFromItsCheckpointToTheSameTraceBytes) {
+  // The flow station with the random vortex method (numerics.viscous): blobs in every plane, and a
+  // checkpoint holds their state and generators, so the resumed run repeats the trace exactly.
+  ShipCase c0;
+  c0.name = "viscous";
+  c0.station_model = "flow";
+  c0.viscous = true;
+  c0.stations.count = 3;
+  c0.dt = 0.01;
+  c0.t_end = 0.12;
+  c0.checkpoint_every = 0.05;
+  c0.heel_deg = 5;
+  const auto ref = scratch("viscous_ref"), out = scratch("viscous");
+  {
+    auto run = makeShipRun(c0, ref);
+    while (!run->finished()) run->step();
+    const RunSnapshot s = run->snapshot();
+    ASSERT_EQ(s.stations.size(), 3u);
+    for (const auto& v : s.stations) {
+      EXPECT_GT(v.blobs.size(), 20u) << "plane " << v.id;
+      EXPECT_GT(v.core, 0.0);
+    }
+  }
+  {
+    auto run = makeShipRun(c0, out);
+    for (int n = 0; n < 7; ++n) run->step();
+  }
+  const RunCheckpoint ck = readRunCheckpoint(out / "checkpoint.bin");
+  EXPECT_EQ(ck.step, 7);
+  ShipCase c;
+  ParamTable t;
+  declareShipCase(t, c);
+  loadCheckpointParameters(ck, t);
+  recordParameters(t, c);
+  {
+    auto run = resumeShipRun(c, ck, out);
+    while (!run->finished()) run->step();
+  }
+  EXPECT_EQ(bytesOf(out / "traces.csv"), bytesOf(ref / "traces.csv"));
+}

@@ -211,14 +211,21 @@ TEST(FlowStation, UnsupportedLoopsAreInputErrors) {
   EXPECT_THROW(st->setSection({hull, hull}, 0), ssfsrvm::InputError);
   EXPECT_NO_THROW(st->setSection({hull, dry}, 0));
   EXPECT_EQ(st->view().body.size(), 2u);
-  // The viscous mode is refused until its loads are right (solver/section/README.md).
+  // The viscous mode needs a positive viscosity and a non-negative core.
   s.viscous = true;
+  s.nu = 0;
+  EXPECT_THROW(makeFlowStation(s), ssfsrvm::InputError);
+  s.nu = 1e-6, s.core = -1;
   EXPECT_THROW(makeFlowStation(s), ssfsrvm::InputError);
 }
 
-TEST(FlowStation, SavedAndRestoredIntoAFreshStationItContinuesBitForBit) {
+class FlowStationCheckpoint : public ::testing::TestWithParam<bool> {};
+
+TEST_P(FlowStationCheckpoint, SavedAndRestoredIntoAFreshStationItContinuesBitForBit) {
   StationSpec s;
   s.flow = boxTank();
+  s.viscous = GetParam();  // with the vortices: blobs, generator and the last creation's wall potential
+  s.dt = 0.05;
   const Contour hull = rectangleSection(2.0, 1.0, 0.2, 0.6);
   auto drive = [&](StationModel& st, int from, int to) {
     for (int n = from; n < to; ++n) {
@@ -247,6 +254,11 @@ TEST(FlowStation, SavedAndRestoredIntoAFreshStationItContinuesBitForBit) {
   const StationView va = a->view(), vb = b->view();
   ASSERT_EQ(va.surface.size(), vb.surface.size());
   for (std::size_t i = 0; i < va.surface.size(); ++i) EXPECT_EQ(va.surface[i], vb.surface[i]) << i;
+  ASSERT_EQ(va.blobs.size(), vb.blobs.size());
+  if (s.viscous) {
+    EXPECT_GT(va.blobs.size(), 10u);
+  }
+  for (std::size_t i = 0; i < va.blobs.size(); ++i) EXPECT_EQ(va.blobs[i], vb.blobs[i]) << i;
   Kinematics k;
   k.v = Eigen::Vector3d(0.01, 0, 0.02);
   EXPECT_EQ(a->loads(1.0, k).rest, b->loads(1.0, k).rest);
@@ -256,6 +268,8 @@ TEST(FlowStation, SavedAndRestoredIntoAFreshStationItContinuesBitForBit) {
   ssfsrvm::CheckpointReader r2(w.bytes(), "mem");
   EXPECT_THROW(c->restore(r2), ssfsrvm::InputError);
 }
+
+INSTANTIATE_TEST_SUITE_P(InviscidAndViscous, FlowStationCheckpoint, ::testing::Bool());
 
 TEST(FlowStation, ANonFiniteFreeSurfaceIsANumericalFaultWithASuggestion) {
   StationSpec s;
