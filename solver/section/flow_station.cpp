@@ -224,21 +224,8 @@ public:
 
   void advance(double t, double dt, const StepMotion& m) override {
     if (!(dt > 0)) throw InputError("station advance", fmt::format("the step must be positive (dt = {})", dt));
-    const auto n = static_cast<Eigen::Index>(flow_->surfaceSize());
-    auto rate = [&](double s, const VectorXd& e, const VectorXd& p, VectorXd& de, VectorXd& dp) {
-      const Kinematics k = m.at(s);
-      const auto ev = flow_->evaluate(t + s * dt, e, p, k.v);
-      de = ev.deta, dp = ev.dphi;
-    };
-    VectorXd e1, p1, e2, p2, e3, p3, e4, p4;
     const Vec3d rest0 = vortices_ && flow_->hasBody() ? flow_->evaluate(t, eta_, phi_, m.start.v).rest : Vec3d::Zero();
-    rate(0.0, eta_, phi_, e1, p1);
-    rate(0.5, eta_ + 0.5 * dt * e1, phi_ + 0.5 * dt * p1, e2, p2);
-    rate(0.5, eta_ + 0.5 * dt * e2, phi_ + 0.5 * dt * p2, e3, p3);
-    rate(1.0, eta_ + dt * e3, phi_ + dt * p3, e4, p4);
-    eta_ += dt / 6 * (e1 + 2 * e2 + 2 * e3 + e4);
-    phi_ += dt / 6 * (p1 + 2 * p2 + 2 * p3 + p4);
-    (void)n;
+    stepSurfaceRk4(*flow_, t, dt, eta_, phi_, [&](double s) { return Vec3d(m.at(s).v); });
     if (!eta_.allFinite() || !phi_.allFinite()) {
       Eigen::Index i = 0;
       for (; i < eta_.size(); ++i)

@@ -52,17 +52,7 @@ Record runPrescribedViscous(const SectionFlow& flow, vortex::StationVortices& vo
   const int steps = static_cast<int>(std::lround(t_end / dt));
   for (int n = 0; n < steps; ++n) {
     const double t = n * dt;
-    auto rate = [&](double u, const Eigen::VectorXd& e, const Eigen::VectorXd& p, Eigen::VectorXd& de, Eigen::VectorXd& dp) {
-      const auto ev = flow.evaluate(t + u * dt, e, p, motion(t + u * dt).v);
-      de = ev.deta, dp = ev.dphi;
-    };
-    Eigen::VectorXd e1, p1, e2, p2, e3, p3, e4, p4;
-    rate(0, eta, phi, e1, p1);
-    rate(0.5, eta + 0.5 * dt * e1, phi + 0.5 * dt * p1, e2, p2);
-    rate(0.5, eta + 0.5 * dt * e2, phi + 0.5 * dt * p2, e3, p3);
-    rate(1, eta + dt * e3, phi + dt * p3, e4, p4);
-    eta += dt / 6 * (e1 + 2 * e2 + 2 * e3 + e4);
-    phi += dt / 6 * (p1 + 2 * p2 + 2 * p3 + p4);
+    stepSurfaceRk4(flow, t, dt, eta, phi, [&](double u) { return Vec3d(motion(t + u * dt).v); });
     if (flow.spec().smooth_every > 0 && (n + 1) % flow.spec().smooth_every == 0) flow.smooth(eta, phi);
     const Kinematics k1 = motion(t + dt);
     vort.step(flow, phi, k1.v, &body, dt);

@@ -180,6 +180,21 @@ void rk4(VectorXd& s, double t, double dt, Deriv&& f) {
 
 }  // namespace
 
+void stepSurfaceRk4(const SectionFlow& flow, double t, double dt, VectorXd& eta, VectorXd& phi,
+                    const std::function<Vec3d(double)>& body_velocity) {
+  auto rate = [&](double s, const VectorXd& e, const VectorXd& p, VectorXd& de, VectorXd& dp) {
+    const auto ev = flow.evaluate(t + s * dt, e, p, body_velocity(s));
+    de = ev.deta, dp = ev.dphi;
+  };
+  VectorXd e1, p1, e2, p2, e3, p3, e4, p4;
+  rate(0.0, eta, phi, e1, p1);
+  rate(0.5, eta + 0.5 * dt * e1, phi + 0.5 * dt * p1, e2, p2);
+  rate(0.5, eta + 0.5 * dt * e2, phi + 0.5 * dt * p2, e3, p3);
+  rate(1.0, eta + dt * e3, phi + dt * p3, e4, p4);
+  eta += dt / 6 * (e1 + 2 * e2 + 2 * e3 + e4);
+  phi += dt / 6 * (p1 + 2 * p2 + 2 * p3 + p4);
+}
+
 Record runPrescribed(const SectionFlow& flow, const MotionHistory& motion, double t_end, double dt,
                      const std::vector<double>& probes) {
   Runner r(flow, probes);

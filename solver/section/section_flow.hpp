@@ -8,6 +8,7 @@
 // while the hydrostatic pressure -rho g z is integrated over the body in its displaced position
 // (hydrostaticLoads), which is where the restoring comes from. Time stepping: classical RK4 on the
 // surface (eta, phi) and, for a free body, its displacement and velocity.
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -92,6 +93,11 @@ struct Record {
   std::vector<std::vector<double>> probe;  // [probe][sample]
   std::vector<double> probe_y;             // m, the surface nodes used as probes
 };
+
+// One classical RK4 step of the surface state (eta, phi) from t to t + dt, the body velocity given
+// as a function of the step fraction s in [0, 1] (stations follow the step's Hermite path).
+void stepSurfaceRk4(const SectionFlow& flow, double t, double dt, Eigen::VectorXd& eta, Eigen::VectorXd& phi,
+                    const std::function<Vec3d(double s)>& body_velocity);
 
 // Prescribed body motion from t = 0 (calm water) to t_end with step dt.
 Record runPrescribed(const SectionFlow& flow, const MotionHistory& motion, double t_end, double dt,

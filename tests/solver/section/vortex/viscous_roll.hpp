@@ -45,18 +45,8 @@ inline ViscousRoll viscousRoll(int panels, int per, int cycles, std::uint64_t se
     for (int n = 0; n < cycles * per; ++n) {
       const double t = n * dt;
       const Kinematics k0 = motion(t), k1 = motion(t + dt);
-      auto rate = [&](double s, const Eigen::VectorXd& e, const Eigen::VectorXd& p, Eigen::VectorXd& de, Eigen::VectorXd& dp) {
-        const auto ev = flow.evaluate(t + s * dt, e, p, motion(t + s * dt).v);
-        de = ev.deta, dp = ev.dphi;
-      };
       const Vec3d r0 = flow.evaluate(t, eta, phi, k0.v).rest;
-      Eigen::VectorXd e1, p1, e2, p2, e3, p3, e4, p4;
-      rate(0, eta, phi, e1, p1);
-      rate(0.5, eta + 0.5 * dt * e1, phi + 0.5 * dt * p1, e2, p2);
-      rate(0.5, eta + 0.5 * dt * e2, phi + 0.5 * dt * p2, e3, p3);
-      rate(1, eta + dt * e3, phi + dt * p3, e4, p4);
-      eta += dt / 6 * (e1 + 2 * e2 + 2 * e3 + e4);
-      phi += dt / 6 * (p1 + 2 * p2 + 2 * p3 + p4);
+      stepSurfaceRk4(flow, t, dt, eta, phi, [&](double s) { return Vec3d(motion(t + s * dt).v); });
       if (smooth_every > 0 && (n + 1) % smooth_every == 0) flow.smooth(eta, phi);
       const Vec3d pot = 0.5 * (r0 + flow.evaluate(t + dt, eta, phi, k1.v).rest) - flow.addedMass() * (k1.v - k0.v) / dt;
       const Vec3d rem_prev = vort->removalLoad();
