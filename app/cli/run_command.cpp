@@ -85,7 +85,9 @@ void addRunCommand(CLI::App& app, Runner& run) {
     if (o.out.empty()) throw InputError("--out", "give the output directory");
     if (o.checkpoint) cases::checkResumeChanges(*o.checkpoint, o.table);
     cases::recordParameters(o.table, o.ship);
-    const cases::RunPlacement placement = runPlacement();
+    cases::RunPlacement placement = runPlacement();
+    // Spread over processes: a signal asks for a stop that all agree on after the same step.
+    if (placement.share) placement.stop = std::make_shared<std::atomic<bool>>(false);
     const bool lead = placement.writes_traces;  // the process that reports (rank 0 under MPI)
     // InputErrors surface here, before the worker starts.
     std::unique_ptr<cases::Simulation<cases::RunSnapshot>> sim;
@@ -113,7 +115,14 @@ void addRunCommand(CLI::App& app, Runner& run) {
         const bool done = state == cases::RunState::Finished || state == cases::RunState::Failed;
         if (g_checkpoint.exchange(false))
           runner.post([](cases::Simulation<cases::RunSnapshot>& s) { s.checkpoint(); });  // between two steps
-        if (g_signal != 0) {
+        if (g_signal != 0 && placement.stop && !done) {
+          if (!placement.stop->exchange(true) && lead)
+            std::cerr << (tty ? "\n" : "") << fmt::format("ssfsrvm: signal {}: stopping after the step every process has reached\n",
+                                                          g_signal.load());
+          code = 128 + g_signal;
+          continue;  // the run ends itself (finished) after the agreed step
+        }
+        if (g_signal != 0 && !placement.stop) {
           runner.stop();
           std::cerr << (tty ? "\n" : "") << fmt::format("ssfsrvm: stopped by signal {}; traces kept up to the last step\n",
                                                         g_signal.load());

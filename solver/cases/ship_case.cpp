@@ -348,6 +348,12 @@ public:
     if (driver_->steps() % case_.trace_every == 0 || finished()) record();
     writeVorticity();
     keepGoodState();
+    if (placement_.share && placement_.stop && placement_.share->agreeStop(placement_.stop->load())) {
+      stopped_ = true;  // every process stops after this step
+      writeCheckpoint();
+      writeSummary("stopped");
+      return;
+    }
     if (finished()) {
       writeCheckpoint();  // a finished run can be continued with --resume --set numerics.t_end=...
       writeSummary("finished");
@@ -356,7 +362,7 @@ public:
     }
   }
 
-  bool finished() const override { return driver_->steps() >= steps_total_; }
+  bool finished() const override { return stopped_ || driver_->steps() >= steps_total_; }
   void checkpoint() override { writeCheckpoint(); }
 
   RunSnapshot snapshot() const override {
@@ -643,6 +649,7 @@ private:
   ShipCase case_;
   std::filesystem::path out_;
   RunPlacement placement_;
+  bool stopped_ = false;  // agreed stop (placement_.stop)
   std::chrono::steady_clock::time_point start_;
   HullReport report_;
   std::string hull_path_, error_;

@@ -5,6 +5,7 @@
 //
 // Case-file sections: [hull] [condition] [fluid] [bilge_keel] [stations] [motion] [initial]
 // [numerics] [output] [data]; `ssfsrvm case-template` / ParamTable::toToml list every key.
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -94,6 +95,9 @@ std::optional<geometry::BilgeKeelSpec> bilgeKeelSpec(const BilgeKeelInput& keel,
 struct RunPlacement {
   std::shared_ptr<ship::StationShare> share;  // null: this process steps every plane
   bool writes_traces = true;
+  // With a share: a stop asked in this process (a signal), agreed by all after each step
+  // (StationShare::agreeStop), so every process stops after the same step.
+  std::shared_ptr<std::atomic<bool>> stop;
   // Wraps every station model this process makes (null: none): fault injection in tests, instrumentation.
   std::function<std::unique_ptr<section::StationModel>(long plane_id, std::unique_ptr<section::StationModel>)> station_hook;
 };

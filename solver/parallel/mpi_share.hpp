@@ -71,7 +71,7 @@ public:
   // True on every rank when any rank passes true (a logical-or all-reduce). Called by every rank
   // at the same step boundary, it lets all ranks stop after the same step on a signal that reached
   // them at different moments (not wired into the run yet: that needs a hook in the run itself).
-  bool agreeStop(bool here);
+  bool agreeStop(bool here) override;
 
 private:
   struct Impl;

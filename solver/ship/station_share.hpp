@@ -3,7 +3,7 @@
 // after every load evaluation `exchange` fills in the loads of the planes it does not own, so every
 // process forms the sums of eq. (5) from the same numbers in the same (station) order and holds the
 // same body state bit for bit. Ownership is fixed for a plane's life (its fluid state lives there),
-// so it may depend only on the plane id.
+// so it may depend only on the plane id (solver/parallel uses id % ranks).
 #include <vector>
 
 #include "solver/section/station_model.hpp"
@@ -17,6 +17,9 @@ public:
   // ids[i] and loads[i] in station order (aft to fore); loads of owned planes are filled on entry,
   // the others are zero. On return every entry holds its owner's loads.
   virtual void exchange(const std::vector<long>& ids, std::vector<section::SectionLoads>& loads) = 0;
+  // After each step: true on every process when any asked to stop (a signal reaches the processes
+  // at different times; stopping after the same step keeps their states and the summary together).
+  virtual bool agreeStop(bool here) { return here; }
 };
 
 }  // namespace ssfsrvm::ship

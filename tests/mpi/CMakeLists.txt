@@ -52,6 +52,10 @@ string(REPLACE ";" "|" _speed "${_speed}")
 add_test(NAME mpi_traces_forward_speed
   COMMAND ${CMAKE_COMMAND} -DEXE=${SSFSRVM_EXE} -DCASE=${_case} -DSETS=${_speed} -DLAUNCH=${_launch} -DNPS=2|3
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/traces_forward_speed -DMOVING=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/traces.cmake)
+# SIGTERM to mpirun: every rank stops after the same step, and rank 0's summary and trace agree.
+add_test(NAME mpi_stop
+  COMMAND ${CMAKE_COMMAND} -DEXE=${SSFSRVM_EXE} -DCASE=${_case} -DLAUNCH=${_launch}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/stop -P ${CMAKE_CURRENT_SOURCE_DIR}/stop.cmake)
 # The sweep spread over 2 ranks gives the table of 1 process (but for the wall-time column).
 add_test(NAME mpi_sweep
   COMMAND ${CMAKE_COMMAND} -DEXE=${SSFSRVM_EXE} -DCASE=${_case} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi
@@ -61,5 +65,5 @@ add_executable(test_mpi_share test_mpi_share.cpp)
 target_link_libraries(test_mpi_share PRIVATE ssfsrvm_parallel GTest::gtest ssfsrvm_warnings)
 string(REPLACE "|" ";" _launch_list "${_launch}")
 add_test(NAME mpi_share COMMAND ${_launch_list} 3 $<TARGET_FILE:test_mpi_share>)
-set_tests_properties(mpi_traces_zero_speed mpi_traces_forward_speed mpi_sweep mpi_share PROPERTIES ENVIRONMENT "${_env}"
+set_tests_properties(mpi_traces_zero_speed mpi_traces_forward_speed mpi_sweep mpi_share mpi_stop PROPERTIES ENVIRONMENT "${_env}"
                      LABELS mpi PROCESSORS 2 TIMEOUT 300)
