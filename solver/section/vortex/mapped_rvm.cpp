@@ -4,10 +4,10 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <numbers>
-#include <unordered_map>
 
 #include "solver/common/error.hpp"
 #include "solver/fast/velocity.hpp"
+#include "solver/section/vortex/population.hpp"
 
 namespace ssfsrvm::section::vortex {
 
@@ -229,43 +229,25 @@ void MappedRvm::step(cplx v0, cplx v1) {
 
 void MappedRvm::merge() {
   budget_.removed_last = 0;
-  const double cell = s_.merge_cell * core_;
-  struct Acc {
-    double g = 0;
-    cplx m = 0;
-  };
-  std::unordered_map<std::uint64_t, std::size_t> index;  // (cell, sign) -> slot in the merged list
-  std::vector<Acc> acc;
-  std::vector<cplx> keep_z;
-  std::vector<double> keep_g;
+  // Removal far out, then merging in physical cells beyond |zeta| > R (1 + merge_from).
+  std::vector<cplx> z, zeta;
+  std::vector<double> g;
   for (std::size_t j = 0; j < zeta_.size(); ++j) {
-    const cplx z = map(zeta_[j]);
-    if (std::abs(z) > s_.remove_beyond * R_) {
+    const cplx p = map(zeta_[j]);
+    if (std::abs(p) > s_.remove_beyond * R_) {
       budget_.removed += gamma_[j];
       budget_.removed_last += gamma_[j];
       continue;
     }
-    if (std::abs(zeta_[j]) < R_ * (1 + s_.merge_from) || gamma_[j] == 0) {
-      keep_z.push_back(zeta_[j]);
-      keep_g.push_back(gamma_[j]);
-      continue;
-    }
-    const auto ix = static_cast<std::int64_t>(std::floor(z.real() / cell)) + (1 << 20);
-    const auto iy = static_cast<std::int64_t>(std::floor(z.imag() / cell)) + (1 << 20);
-    const std::uint64_t key = (static_cast<std::uint64_t>(ix) << 22 | static_cast<std::uint64_t>(iy)) << 1 | (gamma_[j] > 0 ? 1u : 0u);
-    auto [it, fresh] = index.try_emplace(key, acc.size());
-    if (fresh) acc.push_back({});
-    acc[it->second].g += gamma_[j];
-    acc[it->second].m += gamma_[j] * z;
+    z.push_back(p), zeta.push_back(zeta_[j]), g.push_back(gamma_[j]);
   }
-  // Insertion order of the cells follows the blob order: deterministic.
-  for (const auto& a : acc) {
-    keep_g.push_back(a.g);
-    const cplx zc = a.m / a.g;
-    keep_z.push_back(outside(zc));
-  }
-  zeta_ = std::move(keep_z);
-  gamma_ = std::move(keep_g);
+  const std::vector<cplx> zeta_in = zeta;
+  const MergeStats st = mergeSameSign(
+      z, g, s_.merge_cell * core_, [&](std::size_t j) { return std::abs(zeta_in[j]) >= R_ * (1 + s_.merge_from); }, &zeta);
+  // The kept blobs keep their circle-plane position exactly; a merged one is mapped back from its centroid.
+  for (std::size_t j = st.kept; j < z.size(); ++j) zeta[j] = outside(z[j]);
+  zeta_ = std::move(zeta);
+  gamma_ = std::move(g);
 }
 
 }  // namespace ssfsrvm::section::vortex

@@ -7,7 +7,7 @@
 namespace ssfsrvm::section::vortex {
 
 MergeStats mergeSameSign(std::vector<std::complex<double>>& z, std::vector<double>& gamma, double cell,
-                         const std::function<bool(std::complex<double>)>& eligible,
+                         const std::function<bool(std::size_t)>& eligible,
                          std::vector<std::complex<double>>* extra) {
   using cplx = std::complex<double>;
   MergeStats st;
@@ -21,7 +21,7 @@ MergeStats mergeSameSign(std::vector<std::complex<double>>& z, std::vector<doubl
   std::vector<cplx> kz, ke;
   std::vector<double> kg;
   for (std::size_t j = 0; j < z.size(); ++j) {
-    if (gamma[j] == 0 || !eligible(z[j])) {
+    if (gamma[j] == 0 || !eligible(j)) {
       kz.push_back(z[j]), kg.push_back(gamma[j]);
       if (extra) ke.push_back((*extra)[j]);
       continue;
@@ -36,6 +36,7 @@ MergeStats mergeSameSign(std::vector<std::complex<double>>& z, std::vector<doubl
     a.g += gamma[j], a.m += gamma[j] * z[j];
     if (extra) a.e += gamma[j] * (*extra)[j];
   }
+  st.kept = kz.size();
   for (const auto& a : acc) {
     kz.push_back(a.m / a.g), kg.push_back(a.g);
     if (extra) ke.push_back(a.e / a.g);

@@ -260,7 +260,8 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
     const double from = merge_from_ * core_;
     const auto& q = body->points;
     mergeSameSign(z_, g_, merge_cell_ * core_,
-                  [&](cplx p) {
+                  [&](std::size_t k) {
+                    const cplx p = z_[k];
                     for (std::size_t i = 0, j = q.size() - 1; i < q.size(); j = i++) {
                       const cplx a(q[j].x(), q[j].y()), ab = cplx(q[i].x(), q[i].y()) - a;
                       const double u = std::clamp(((p - a) * std::conj(ab)).real() / std::norm(ab), 0.0, 1.0);
@@ -272,29 +273,6 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
   }
   budget_.total = 0;
   for (double g : g_) budget_.total += g;
-}
-
-Vec3d StationVortices::loads(const SectionFlow& flow, const Eigen::VectorXd& phi, const Vec3d& vel) const {
-  if (!flow.hasBody()) return Vec3d::Zero();
-  const Domain& d = flow.domain();
-  const cplx ref = flow.spec().ref;
-  const auto s = slip(flow, flow.solveBoundary(phi, vel), vel);
-  const double mu = rho_ * nu_, d2 = core_ * core_;
-  Vec3d F = Vec3d::Zero();
-  for (std::size_t k = 0; k + 1 < d.body.size(); ++k) {
-    const cplx a = d.z[d.body[k]], b = d.z[d.body[k + 1]], m = 0.5 * (a + b);
-    const double ds = std::abs(b - a);
-    const cplx t = (b - a) / ds, N = -I * t;
-    double omega = 0;
-    for (std::size_t j = 0; j < z_.size(); ++j) omega += g_[j] * std::exp(-std::norm(m - z_[j]) / d2) / (kPi * d2);
-    // Force on the body: -p N ds with p = -rho u_s^2 / 2, plus the friction mu omega t ds.
-    const cplx dF = (0.5 * rho_ * s[k] * s[k] * N + mu * omega * t) * ds;
-    const cplx r = m - ref;
-    F(0) += dF.real();
-    F(1) += dF.imag();
-    F(2) += r.real() * dF.imag() - r.imag() * dF.real();
-  }
-  return F;
 }
 
 }  // namespace ssfsrvm::section::vortex

@@ -30,10 +30,8 @@
 //      removed, their circulation recorded (the linear surface cannot resolve a vortex at a core's
 //      distance); a blob above -core is first mirrored about z = -core;
 //   5. population: blobs that enter a beach are removed (budget); merging away from the body (setMerging).
-// Loads (the viscous remainder of A_4j; A_jk is the potential one): the outer-flow pressure on the
-// wall from Bernoulli with the slip before creation, -rho u_s^2 / 2 (the boundary-layer
-// approximation dp/dn = 0; -rho phi_t with the field's rate is already in the flow's rest), plus the
-// skin friction mu omega_wall along t, omega_wall from the blobs' kernels at the panel midpoints.
+// Loads: wallLoad() below (the wall relation over a step, plus the skin friction mu omega_wall
+// along t, omega_wall from the blobs' kernels at the panel midpoints).
 #include <Eigen/Dense>
 #include <complex>
 #include <cstdint>
@@ -73,8 +71,6 @@ public:
   // One step of the blobs on `flow` (built with this field) for the surface potential `phi` at the
   // end of the step and the body velocity `vel` there; `body` is the section at rest (reflection).
   void step(const SectionFlow& flow, const Eigen::VectorXd& phi, const Vec3d& vel, const Contour* body, double dt);
-  // Viscous loads (N/m, N m/m about the flow's ref) for the present state.
-  Vec3d loads(const SectionFlow& flow, const Eigen::VectorXd& phi, const Vec3d& vel) const;
   // The total load on the body over the last interval between two creations (step() sets it):
   // the wall pressure p = -rho (W_before(t + dt) - W_after(t)) / dt + the skin friction, with
   // W(s) = Phi_surface(starboard waterline) + int_wl^s u_wall . t ds the potential of the wall

@@ -23,7 +23,9 @@ TEST(MergeSameSign, KeepsCirculationAndImpulseAndLeavesIneligibleBlobs) {
   std::vector<cplx> left;
   for (cplx p : z)
     if (near(p)) left.push_back(p);
-  const MergeStats st = mergeSameSign(z, g, 0.1, [&](cplx p) { return !near(p); });
+  const std::vector<cplx> z_in = z;
+  const MergeStats st = mergeSameSign(z, g, 0.1, [&](std::size_t j) { return !near(z_in[j]); });
+  EXPECT_EQ(st.kept, left.size());
   EXPECT_EQ(st.before, 2000u);
   EXPECT_LT(st.after, st.before);
   // 20 x 10 cells on the right, two signs: at most 400 merged blobs.
@@ -41,7 +43,7 @@ TEST(MergeSameSign, NeverMergesOppositeSignsOrAcrossCells) {
   std::vector<cplx> z{{0.01, 0.01}, {0.02, 0.02}, {0.03, 0.03}, {0.15, 0.01}};
   std::vector<double> g{1.0, -1.0, 2.0, 1.0};
   std::vector<cplx> u{{1, 0}, {5, 0}, {4, 0}, {9, 9}};
-  mergeSameSign(z, g, 0.1, [](cplx) { return true; }, &u);
+  mergeSameSign(z, g, 0.1, [](std::size_t) { return true; }, &u);
   ASSERT_EQ(z.size(), 3u);  // {1, 2} positive in cell (0,0), {-1} alone, {1} in cell (1, 0)
   EXPECT_DOUBLE_EQ(g[0], 3.0);
   EXPECT_NEAR(z[0].real(), (0.01 + 2 * 0.03) / 3, 1e-15);
