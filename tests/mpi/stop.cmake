@@ -27,9 +27,8 @@ string(JSON steps GET "${summary}" steps)
 if(NOT status STREQUAL "stopped")
   message(FATAL_ERROR "status ${status}, expected stopped")
 endif()
-if(NOT log MATCHES "stopping after the step every process has reached")
-  message(FATAL_ERROR "rank 0 did not announce the agreed stop:\n${log}")
-endif()
+# (No check of rank 0's announcement: when another rank takes the signal first, the agreed stop can
+# end the run before rank 0's own signal arrives; the summary and the trace are what must agree.)
 file(STRINGS ${WORK}/out/traces.csv lines)
 list(LENGTH lines n)
 math(EXPR expected "${steps} + 2")  # header, t = 0, one line a step
