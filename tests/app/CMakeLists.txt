@@ -24,6 +24,6 @@ if(TARGET ssfsrvm-workbench)
 endif()
 
 # CLI tests kept by one area each, in its own file (one owner per file; absent files are skipped).
-foreach(part ensemble ikeda bench mel viscous pmm waves)
+foreach(part ensemble ikeda bench mel viscous pmm waves run_png squat oscillating)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${part}_cli_tests.cmake OPTIONAL)
 endforeach()
