@@ -143,6 +143,7 @@ public:
   explicit FlowStation(const StationSpec& spec) : spec_(spec) {
     if (spec.viscous && !(spec.nu > 0)) throw InputError("station nu", fmt::format("must be positive ({})", spec.nu));
     if (spec.viscous && spec.core < 0) throw InputError("station core", fmt::format("must be >= 0 ({})", spec.core));
+    spec_.flow.body_quadratic = spec.quadratic_pressure && !spec.viscous;
     rebuild(nullptr);
     eta_ = VectorXd::Zero(static_cast<Eigen::Index>(flow_->surfaceSize()));
     phi_ = eta_;

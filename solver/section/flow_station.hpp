@@ -17,6 +17,7 @@
 // rate of change of that deformation velocity is not put into the acceleration potential (phi_t's
 // body condition): the pressure of a steadily deforming section is right, the transient of its
 // onset is not.
+// Inviscid mode: rest = rho oint (phi_t0 + |u|^2 / 2) N ds + hydrostatics (StationSpec::quadratic_pressure).
 // Viscous mode (StationSpec::viscous): the blobs of vortex/station_vortices; rest carries the
 // vortex-force load (the surface's pressure term + the blobs' vortex force with the mode potentials
 // + the viscous wall term; the blobs' part from the last vortex step), -A a the added-mass part.
@@ -43,6 +44,10 @@ struct StationSpec {
   // 1e-6: tests/solver/fast/test_potential.cpp measures 1e-10 .. 1e-9 on a station's field at it, and
   // a seeded run still repeats bit for bit (the sums' order is fixed by the tree, not the threads).
   double field_tol = 1e-6;
+  // The body pressure's quadratic term -rho |u|^2 / 2 in the inviscid station's rest (FlowSpec::
+  // body_quadratic; squat at speed). The viscous station never adds it: its vortex-force load carries
+  // the quadratic pressure through the boundary-layer vorticity (solver/section/README.md, "Squat").
+  bool quadratic_pressure = true;
 };
 
 std::unique_ptr<StationModel> makeFlowStation(const StationSpec& spec);

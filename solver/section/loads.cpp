@@ -36,6 +36,29 @@ Vec3d bodyIntegral(const Domain& d, const std::vector<double>& value, cplx c) {
   return chainIntegral(z, v, c);
 }
 
+Vec3d quadraticPressureLoads(const Domain& d, const std::vector<cplx>& f, cplx c, double rho,
+                             const std::vector<cplx>& w_ext) {
+  Vec3d s = Vec3d::Zero();
+  for (std::size_t k = 0; k + 1 < d.body.size(); ++k) {
+    const int a = d.body[k], b = d.body[k + 1];
+    const cplx dz = d.z[b] - d.z[a];
+    const double len = std::abs(dz);
+    if (len == 0) continue;
+    cplx w = (f[b] - f[a]) / dz;
+    if (!w_ext.empty()) w += w_ext[k];
+    const double q = 0.5 * std::norm(w);
+    const cplx N = cplx(0, -1) * dz / len, r = 0.5 * (d.z[a] + d.z[b]) - c;
+    s += rho * q * len * Vec3d(N.real(), N.imag(), r.real() * N.imag() - r.imag() * N.real());
+  }
+  return s;
+}
+
+std::vector<cplx> bodyPanelMidpoints(const Domain& d) {
+  std::vector<cplx> m;
+  for (std::size_t k = 0; k + 1 < d.body.size(); ++k) m.push_back(0.5 * (d.z[d.body[k]] + d.z[d.body[k + 1]]));
+  return m;
+}
+
 Vec3d chainPressureLoads(const std::vector<cplx>& chain, const std::vector<double>& p, cplx c) {
   return -chainIntegral(chain, p, c);
 }

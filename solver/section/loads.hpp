@@ -25,6 +25,17 @@ double rigidStreamFunction(cplx p, cplx c, const Vec3d& velocity);
 // exact on the polygon.
 Vec3d bodyIntegral(const Domain& d, const std::vector<double>& value, cplx c);
 
+// Loads of the quadratic Bernoulli pressure p_q = -rho |u|^2 / 2 on the body: rho oint |u|^2 / 2 N_k ds.
+// f = phi + i psi at the domain nodes (the boundary solution: phi solved, psi the known normal flux on
+// the body), so on each body panel df/dz = (f_b - f_a) / (z_b - z_a) is the conjugate velocity at its
+// midpoint with both parts, tangential d phi / ds and normal d psi / ds; w_ext (empty: none) adds an
+// external field's conjugate velocity at the panel midpoints (bodyPanelMidpoints). The pressure is
+// taken constant on each panel (its midpoint value), so a corner node's singular velocity is never
+// evaluated (solver/section/README.md, "Squat").
+Vec3d quadraticPressureLoads(const Domain& d, const std::vector<cplx>& f, cplx c, double rho,
+                             const std::vector<cplx>& w_ext = {});
+std::vector<cplx> bodyPanelMidpoints(const Domain& d);
+
 // Pressure loads -oint p N_k ds on a chain of points from the starboard to the port waterline
 // (fluid below and outside), p linear between points.
 Vec3d chainPressureLoads(const std::vector<cplx>& chain, const std::vector<double>& p, cplx c);

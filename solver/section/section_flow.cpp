@@ -129,6 +129,12 @@ SectionFlow::Evaluation SectionFlow::evaluate(double t, const Eigen::VectorXd& e
     std::vector<double> val(n);
     for (std::size_t i = 0; i < n; ++i) val[i] = ft[i].real() + (fx.empty() ? 0.0 : fx[i].real());
     ev.rest = spec_.rho * bodyIntegral(d, val, spec_.ref);
+    if (spec_.body_quadratic) {
+      std::vector<cplx> w;
+      if (field_ && field_->active()) field_->velocity(bodyPanelMidpoints(d), w);
+      ev.quadratic = quadraticPressureLoads(d, f, spec_.ref, spec_.rho, w);
+      ev.rest += ev.quadratic;
+    }
   }
   return ev;
 }

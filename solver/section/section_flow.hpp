@@ -4,8 +4,8 @@
 //
 // Linear model (implemented): the boundary value problem is solved on the mean geometry (calm
 // surface z = 0, body at rest), so the Cauchy matrix is factorised once for the whole run and
-// A_jk is constant; the hydrodynamic pressure -rho phi_t is integrated over the mean wetted body,
-// while the hydrostatic pressure -rho g z is integrated over the body in its displaced position
+// A_jk is constant; the hydrodynamic pressure -rho phi_t (and, with FlowSpec::body_quadratic,
+// -rho |u|^2 / 2) is integrated over the mean wetted body, while the hydrostatic pressure -rho g z is integrated over the body in its displaced position
 // (hydrostaticLoads), which is where the restoring comes from. Time stepping: classical RK4 on the
 // surface (eta, phi) and, for a free body, its displacement and velocity.
 #include <array>
@@ -28,6 +28,10 @@ struct FlowSpec {
   SurfaceModel model = SurfaceModel::Linear;
   int smooth_every = 0;  // steps between 5-point smoothings of the surface (0: never)
   cplx ref = 0;          // reference point of the body motion and of the moments (mean position)
+  // The body pressure's quadratic term -rho |u|^2 / 2 (on the mean body, u from the boundary solution)
+  // in evaluate().rest: the squat of a ship at speed (solver/section/README.md, "Squat"). Off: the
+  // linear Bernoulli pressure -rho phi_t alone. The flow station turns it on when inviscid.
+  bool body_quadratic = false;
 };
 
 class SectionFlow {
@@ -66,6 +70,8 @@ public:
   struct Evaluation {
     Eigen::VectorXd deta, dphi;  // surface rates
     Vec3d rest = Vec3d::Zero();  // A_4 hydrodynamic part: rho oint phi_t0 N ds (no body acceleration)
+                                 // + quadratic when FlowSpec::body_quadratic
+    Vec3d quadratic = Vec3d::Zero();  // rho oint |u|^2 / 2 N ds (zero unless FlowSpec::body_quadratic)
   };
   // Rates of the surface and the hydrodynamic rest force at time t for the surface state and the
   // body velocity (of ref: sway, heave, roll rate).

@@ -330,3 +330,100 @@ TEST(FlowStation, TheStatedStabilityLimitSeparatesStableFromUnstableSteps) {
   std::cout << "peak |eta| after 250 steps: " << under << " m at 0.95 x the limit; "
             << (fault ? std::string("a numerical fault") : fmt::format("{:.3g} m", over)) << " at 2 x\n";
 }
+
+namespace {
+
+// A half-immersed circle (R 1 m) in a tank of the given depth and half length, calm at t = 0.
+SectionFlow semicircleFlow(double depth, int panels, double half_length = 20) {
+  static const Contour circle = circleSection(1.0, 0.0, 2048);
+  FlowSpec f;
+  f.domain.depth = depth;
+  f.domain.half_length = half_length;
+  f.domain.body_panels = panels;
+  f.domain.fs_dx = 0.25;
+  f.domain.fs_dx_near = 0.05;
+  f.domain.fs_growth = 1.1;
+  f.domain.closure_dx_max = 0.5;
+  f.body_quadratic = true;
+  return SectionFlow(&circle, f);
+}
+
+}  // namespace
+
+// The quadratic body pressure -rho |u|^2 / 2 (FlowSpec::body_quadratic; squat). A half-immersed
+// circle heaving at V with the surface calm (phi = 0 on z = 0): phi odd in z is the whole circle
+// translating in an unbounded fluid, phi = V R^2 z / r^2, whose speed on the wall is V everywhere.
+// So p_q = -rho V^2 / 2 on the wetted half and its load is rho V^2 / 2 int N ds = (0, -rho V^2 R, 0):
+// suction down, for either sign of V. Closed form; the tank (h = walls = 60 R) adds O((R / h)^2).
+// Measured: -0.11 % at 40 panels, -0.012 % at 120 (with walls and bottom at 20 R: +0.14 %, +0.24 %,
+// the tank's confinement). Tolerance 0.1 % at 120 panels, and the error must fall from 40 to 120.
+TEST(FlowStation, QuadraticPressureOfAHeavingSemicircleIsTheTranslatingCirclesSuction) {
+  const double rho = 1000, R = 1.0;
+  double err[2] = {0, 0};
+  for (int level = 0; level < 2; ++level) {
+    const SectionFlow flow = semicircleFlow(60.0, level == 0 ? 40 : 120, 60.0);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(flow.surfaceSize()));
+    for (double V : {1.0, -0.5}) {
+      const auto ev = flow.evaluate(0, zero, zero, Vec3d(0, V, 0));
+      const double exact = -rho * V * V * R;
+      fmt::print("heaving semicircle, {} panels, V {:+.1f}: quadratic ({:+.3f}, {:+.3f}, {:+.4f}), exact heave {:+.3f}\n",
+                 flow.domain().body.size() - 1, V, ev.quadratic(0), ev.quadratic(1), ev.quadratic(2), exact);
+      EXPECT_NEAR(ev.quadratic(0), 0, 1e-6 * rho * V * V);  // symmetric flow
+      EXPECT_NEAR(ev.quadratic(2), 0, 1e-6 * rho * V * V);
+      if (V == 1.0) err[level] = std::abs(ev.quadratic(1) / exact - 1);
+      if (level == 1) {
+        EXPECT_NEAR(ev.quadratic(1), exact, 1e-3 * std::abs(exact));
+      }
+    }
+  }
+  EXPECT_LT(err[1], err[0]);
+}
+
+// The squat mechanism in one plane: the same heaving semicircle over a bottom that comes closer
+// (h / R = 20, 3, 1.5) squeezes the flow under the keel, so the suction grows; it is the body's
+// quadratic term that holds it (the linear -rho phi_t of a body at rest in calm water is zero here).
+// The suction ratio to the deep closed form is printed; asserted: it grows monotonically and exceeds
+// 1.2 at h / R = 1.5.
+TEST(FlowStation, QuadraticSuctionGrowsAsTheBottomComesCloser) {
+  double prev = 0, last = 0;
+  for (double h : {20.0, 3.0, 1.5}) {
+    const SectionFlow flow = semicircleFlow(h, 120);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(flow.surfaceSize()));
+    const auto ev = flow.evaluate(0, zero, zero, Vec3d(0, 1.0, 0));
+    const double ratio = ev.quadratic(1) / (-1000.0);
+    fmt::print("heaving semicircle over h / R = {}: suction / rho V^2 R = {:.4f}, linear rest {:+.3e} N/m\n", h, ratio,
+               ev.rest(1) - ev.quadratic(1));
+    EXPECT_GT(ratio, prev) << "h / R " << h;
+    prev = last = ratio;
+  }
+  EXPECT_GT(last, 1.2);
+}
+
+// The station adds the quadratic term to rest when inviscid (StationSpec::quadratic_pressure, on by
+// default) and not otherwise: a heaving semicircle's loads differ between the two by exactly the
+// flow's quadratic load.
+TEST(FlowStation, InviscidStationCarriesTheQuadraticPressure) {
+  const Contour c = circleSection(1.0, 0.0, 512);
+  Kinematics k;
+  k.v = Vec3d(0, 0.8, 0);
+  Vec3d rest[2];
+  for (int on = 0; on < 2; ++on) {
+    StationSpec s;
+    s.flow = semicircleFlow(20.0, 60).spec();
+    s.flow.body_quadratic = false;  // the station decides
+    s.quadratic_pressure = on == 1;
+    auto st = makeFlowStation(s);
+    st->setSection({c}, 0);
+    rest[on] = st->loads(0, k).rest;
+  }
+  FlowSpec f = semicircleFlow(20.0, 60).spec();
+  const SectionFlow flow(&c, f);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(flow.surfaceSize()));
+  const Vec3d q = flow.evaluate(0, zero, zero, k.v).quadratic;
+  fmt::print("station rest with - without the quadratic term: {:+.4f} N/m heave (flow's {:+.4f})\n",
+             rest[1](1) - rest[0](1), q(1));
+  EXPECT_LT(q(1), -0.9 * 1000 * 0.64);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_NEAR(rest[1](j) - rest[0](j), q(j), 1e-9 * 1000) << j;
+  }
+}
