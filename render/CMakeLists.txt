@@ -32,6 +32,7 @@ target_link_libraries(ssfsrvm_render
 add_library(ssfsrvm_render_offscreen STATIC
   offscreen_context_osmesa.cpp
   offscreen_render.cpp
+  section_flow_picture.cpp
 )
 target_link_libraries(ssfsrvm_render_offscreen
   PUBLIC ssfsrvm_render

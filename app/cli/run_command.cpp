@@ -5,7 +5,10 @@
 // summary (status "stopped"); SIGUSR1 writes a checkpoint and goes on. `ssfsrvm run --resume DIR [--set numerics.t_end=...]` continues from
 // DIR/checkpoint.bin (the case is inside it). A numerical fault stops the run with status "failed",
 // the diagnostic on stderr and in the summary, a checkpoint of the last good step and exit code 3.
-// Progress with ETA on stderr.
+// Progress with ETA on stderr. Every vorticity field written as VTK image data (output.vorticity_*) is
+// also drawn as DIR/vorticity_<plane>_<step>.png by render/ off screen, with the drawing of the
+// workbench's section view (drawSectionFlow), unless --no-png; without an off-screen context the run
+// says why once and writes the VTK files only.
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -20,6 +23,9 @@
 
 #include "app/cli/commands.hpp"
 #include "app/cli/placement.hpp"
+#include "render/contour.hpp"
+#include "render/image.hpp"
+#include "render/section_flow_picture.hpp"
 #include "solver/cases/ensemble_run.hpp"
 #include "solver/cases/runner.hpp"
 #include "solver/cases/ship_case.hpp"
@@ -40,7 +46,7 @@ struct RunCliOptions {
   std::string out, resume;
   std::optional<cases::RunCheckpoint> checkpoint;
   bool has_case = false;
-  bool quiet = false, print_template = false;
+  bool quiet = false, print_template = false, no_png = false;
   // Ensembles (solver/cases/ensemble_run.hpp)
   int seeds = 0, parallel = 0, index = -1, max_seeds = 32, min_seeds = 3;
   double confidence = 0.95;
@@ -49,6 +55,63 @@ struct RunCliOptions {
 };
 
 bool stopAsked() { return g_signal != 0; }
+
+// Vorticity pictures: a fixed size, so that a series of them can be compared and made into a film.
+constexpr int kPictureWidth = 960, kPictureHeight = 480;
+
+// The snapshot as the section view's figure: the VTK file's grid, window and values, the body and
+// the free surface; blobs off (the field shows them).
+render::SectionFlowFigure vorticityFigure(const cases::VorticitySnapshot& s, double range) {
+  render::SectionFlowFigure f;
+  f.title = fmt::format("Plane {}   chi/L = {:.3f}   t = {:.3f} s   vorticity, colours +-{:.3g} 1/s", s.plane,
+                        s.chi_over_length, s.t, range);
+  const section::VorticityGrid& g = s.grid;
+  f.omega.x0 = g.y0, f.omega.y0 = g.z0, f.omega.dx = g.dy, f.omega.dy = g.dz;
+  f.omega.nx = g.ny, f.omega.ny = g.nz;
+  f.omega.v = g.omega;
+  f.levels.vmax = static_cast<float>(range);
+  f.y0 = static_cast<float>(g.y0), f.y1 = static_cast<float>(g.y0 + g.ny * g.dy);
+  f.z0 = static_cast<float>(g.z0), f.z1 = static_cast<float>(g.z0 + g.nz * g.dz);
+  for (const auto& loop : s.view.body) {
+    std::vector<std::array<float, 2>> l;
+    for (const auto& q : loop) l.push_back({static_cast<float>(q[0]), static_cast<float>(q[1])});
+    f.body.push_back(std::move(l));
+  }
+  for (const auto& q : s.view.surface) f.surface.push_back({static_cast<float>(q[0]), static_cast<float>(q[1])});
+  f.show_blobs = false;
+  return f;
+}
+
+// The run's vorticity sink: PNG pictures beside the VTK files. The off-screen session is made at the
+// first picture, on the stepping thread that calls the sink; when it cannot be made the sink says why
+// once (stderr and summary.json) and the run goes on with the VTK files.
+cases::VorticitySink pngVorticitySink(const std::filesystem::path& out, double fixed_range, bool quiet) {
+  struct State {
+    std::unique_ptr<render::SectionFlowPicture> picture;
+    std::string failure;
+  };
+  auto state = std::make_shared<State>();
+  return [state, out, fixed_range, quiet](const cases::VorticitySnapshot& s) -> cases::VorticityPicture {
+    if (!state->failure.empty()) return {"", 0, state->failure};
+    if (!state->picture) {
+      try {
+        state->picture = std::make_unique<render::SectionFlowPicture>(kPictureWidth, kPictureHeight);
+      } catch (const std::exception& e) {
+        state->failure = fmt::format("no vorticity PNG: the off-screen context could not be made ({}); the VTK "
+                                     "files are written",
+                                     e.what());
+        if (!quiet) std::cerr << "\nssfsrvm: " << state->failure << "\n";
+        return {"", 0, state->failure};
+      }
+    }
+    const double range = fixed_range > 0 ? fixed_range : render::symmetricRange(s.grid.omega, 1e-3f);
+    const render::Image img = state->picture->draw(vorticityFigure(s, range));
+    std::filesystem::path file = s.vtk_file;
+    file.replace_extension(".png");
+    render::writePng(img, (out / file.filename()).string());
+    return {file.filename().string(), range, ""};
+  };
+}
 
 // The figures worth a line on the terminal; every figure is in summary.json.
 void printEnsemble(const nlohmann::json& j) {
@@ -190,6 +253,10 @@ void addRunCommand(CLI::App& app, Runner& run) {
       },
       "Override any key: --set key=value (e.g. numerics.t_end=20). Repeatable");
   cmd->add_option("--out", o.out, "Output directory (created)");
+  cmd->add_flag("--no-png", o.no_png, "Vorticity fields as VTK image data only (no PNG; output.vorticity_png = false)");
+  cmd->add_option_function<double>(
+      "--vorticity-range", [](double v) { o.table.setFromText("output.vorticity_range", fmt::format("{:.17g}", v), "--vorticity-range"); },
+      "Vorticity pictures: fixed colour range +-V in 1/s (output.vorticity_range; default: each picture's own)");
   cmd->add_flag("--quiet", o.quiet, "No progress line");
   cmd->add_flag("--template", o.print_template, "Print every key of a run case (documented TOML) and exit");
   cmd->add_option("--seeds", o.seeds,
@@ -225,8 +292,11 @@ void addRunCommand(CLI::App& app, Runner& run) {
     if (o.checkpoint && o.out.empty()) o.out = o.resume;
     if (o.out.empty()) throw InputError("--out", "give the output directory");
     if (o.checkpoint) cases::checkResumeChanges(*o.checkpoint, o.table);
+    if (o.no_png) o.table.setFromText("output.vorticity_png", "false", "--no-png");
     cases::recordParameters(o.table, o.ship);
     cases::RunPlacement placement = runPlacement();
+    if (o.ship.vorticity_png && !o.ship.vorticity_stations.empty())
+      placement.vorticity_sink = pngVorticitySink(o.out, o.ship.vorticity_range, o.quiet);
     // Spread over processes: a signal asks for a stop that all agree on after the same step.
     if (placement.share) placement.stop = std::make_shared<std::atomic<bool>>(false);
     const bool lead = placement.writes_traces;  // the process that reports (rank 0 under MPI)

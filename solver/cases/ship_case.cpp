@@ -136,6 +136,14 @@ void declareShipCase(ParamTable& t, ShipCase& c) {
       .range(0.0, 1e6);
   t.add("output.vorticity_cells", &c.vorticity_cells, "Grid cells across two beams of the vorticity image")
       .range(10, 4000);
+  t.add("output.vorticity_png", &c.vorticity_png,
+        "Also a picture of each vorticity field, vorticity_<plane>_<step>.png beside the .vti (ssfsrvm run draws it "
+        "off screen with the workbench's section view; false or --no-png: VTK only)");
+  t.add("output.vorticity_range", &c.vorticity_range,
+        "Colour range +-V of the vorticity pictures; 0: each picture's largest |omega| rounded up to 1, 2 or 5 "
+        "times a power of ten",
+        "1/s")
+      .range(0.0, 1e9);
 }
 
 void recordParameters(const ParamTable& table, ShipCase& c) {
@@ -816,7 +824,28 @@ private:
       o << "<DataArray type=\"Float32\" Name=\"vorticity\" format=\"ascii\">\n";
       for (std::size_t i = 0; i < g.omega.size(); ++i) o << g.omega[i] << ((i + 1) % 10 ? ' ' : '\n');
       o << "\n</DataArray>\n</PointData>\n</Piece>\n</ImageData>\n</VTKFile>\n";
+      o.close();
       vorticity_files_.push_back(file.filename().string());
+      if (placement_.vorticity_sink && case_.vorticity_png)
+        picture({best->id, best->x, (x_bow - best->x) / length, t, driver_->steps(), g, *best, beam, draft, file});
+    }
+  }
+
+  // The sink's picture of one field; its failure costs the picture only, said once.
+  void picture(const VorticitySnapshot& s) {
+    VorticityPicture p;
+    try {
+      p = placement_.vorticity_sink(s);
+    } catch (const std::exception& e) {
+      placement_.vorticity_sink = nullptr;
+      p.note = fmt::format("no vorticity picture after the one of step {}: {}", s.step, e.what());
+    }
+    if (!p.file.empty()) {
+      vorticity_files_.push_back(p.file);
+      pictures_.push_back({{"file", p.file}, {"vtk", s.vtk_file.filename().string()}, {"plane", s.plane},
+                           {"chi_over_L", s.chi_over_length}, {"t_s", s.t}, {"step", s.step}, {"range_per_s", p.range}});
+    } else if (!p.note.empty() && picture_note_.empty()) {
+      picture_note_ = p.note;
     }
   }
 
@@ -857,6 +886,9 @@ private:
     if (!tank_.is_null()) j["tank"] = tank_;
     j["stations_active"] = driver_->stations().size();
     j["vorticity_files"] = vorticity_files_;
+    // The pictures made by this process since it started (a resumed run's earlier ones: vorticity_files).
+    if (!pictures_.empty()) j["vorticity_pictures"] = pictures_;
+    if (!picture_note_.empty()) j["vorticity_pictures_note"] = picture_note_;
     if (!driver_->droppedLoops().empty())
       j["submerged_parts_dropped_in_planes"] = driver_->droppedLoops();  // their buoyancy is missing
     json params = json::array();
@@ -881,6 +913,8 @@ private:
   HullReport report_;
   std::string hull_path_, error_;
   std::vector<std::string> warnings_, vorticity_files_;
+  nlohmann::json pictures_ = nlohmann::json::array();
+  std::string picture_note_;
   double mass_ = 0, gm_ = 0, kxx_ = 0, kyy_ = 0;
   Eigen::Vector2d equilibrium_ = Eigen::Vector2d::Zero();
   std::optional<analysis::PmmTest> pmm_;
@@ -938,7 +972,8 @@ void loadCheckpointParameters(const RunCheckpoint& ck, ParamTable& table) {
 void checkResumeChanges(const RunCheckpoint& ck, const ParamTable& table) {
   static const std::vector<std::string> may_change = {
       "numerics.t_end",         "numerics.checkpoint_every", "numerics.threads",        "numerics.max_blobs",
-      "output.vorticity_times", "output.vorticity_stations", "output.vorticity_cells", "data.dir",
+      "output.vorticity_times", "output.vorticity_stations", "output.vorticity_cells", "output.vorticity_png",
+      "output.vorticity_range",  "data.dir",
       "case.name"};
   for (const auto& p : ck.parameters) {
     const Param* now = table.find(p.key);

@@ -91,6 +91,10 @@ struct ShipCase {
   std::vector<double> vorticity_stations;  // chi/L from the bow of the planes to write vorticity at
   std::vector<double> vorticity_times;     // s, when (the first step at or after each)
   int vorticity_cells = 200;               // grid cells across 2 beams
+  // Pictures of the same fields beside the VTK files, drawn by whoever sets RunPlacement::vorticity_sink
+  // (`ssfsrvm run`: PNG through render/); the solver itself draws nothing.
+  bool vorticity_png = true;
+  double vorticity_range = 0;  // 1/s, symmetric colour range +-V of the pictures; 0: per picture from its largest |omega|
 
   // Parameters as read: key, value, origin (filled by recordParameters; reported in summary.json).
   struct Setting {
@@ -114,6 +118,28 @@ std::optional<geometry::BilgeKeelSpec> bilgeKeelSpec(const BilgeKeelInput& keel,
 // The run: out_dir empty writes nothing; otherwise out_dir/traces.csv (flushed every line) and
 // out_dir/summary.json (at the end, or when the run is destroyed before it: status "stopped").
 // Throws InputError for a case that cannot run.
+// One vorticity field as the run writes it to VTK image data, handed to RunPlacement::vorticity_sink at
+// the same moment (after the file is written): a renderer-neutral hook, so that a program can draw it
+// (PNG) while the solver stays free of any graphics.
+struct VorticitySnapshot {
+  long plane = 0;                      // the plane's id
+  double x = 0;                        // m, the plane's x in the translating frame (from G at rest)
+  double chi_over_length = 0;          // the plane's position from the bow, of the length
+  double t = 0;                        // s
+  long step = 0;
+  const section::VorticityGrid& grid;  // exactly the values in the VTK file (y port, z up, 1/s)
+  const section::StationView& view;    // body outlines, free surface and blobs at this moment
+  double beam = 0, draft = 0;          // m, the hull's waterline beam and draft (the grid's window)
+  std::filesystem::path vtk_file;      // the file just written
+};
+// What a sink made of one snapshot.
+struct VorticityPicture {
+  std::string file;   // written in the output directory beside the VTK file (name only); empty: none
+  double range = 0;   // 1/s, its symmetric colour range +-range
+  std::string note;   // with no file: why (reported once in summary.json)
+};
+using VorticitySink = std::function<VorticityPicture(const VorticitySnapshot&)>;
+
 // Where a run executes when its stations are spread over processes (MPI, ship/station_share.hpp):
 // every process runs the same case; only the one with `writes_traces` writes traces.csv and
 // summary.json, and each writes the vorticity files of the planes it owns.
@@ -125,6 +151,10 @@ struct RunPlacement {
   std::shared_ptr<std::atomic<bool>> stop;
   // Wraps every station model this process makes (null: none): fault injection in tests, instrumentation.
   std::function<std::unique_ptr<section::StationModel>(long plane_id, std::unique_ptr<section::StationModel>)> station_hook;
+  // Called on the stepping thread for every vorticity field written (null: none). An exception from it
+  // is reported once in summary.json ("vorticity_pictures_note") and the sink is not called again: the
+  // VTK files and the run go on.
+  VorticitySink vorticity_sink;
 };
 // Checkpoints (out_dir/checkpoint.bin, common/checkpoint.hpp): written every numerics.checkpoint_every
 // seconds of simulated time, at the end, when the run is stopped (destroyed before its end) and,

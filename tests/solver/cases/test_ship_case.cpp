@@ -1,9 +1,12 @@
 // The ship case: keys, errors with file and line, --set, the run's files, and the shipped case files.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fmt/format.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
 
 #include "solver/cases/ship_case.hpp"
 #include "solver/common/checkpoint.hpp"
@@ -376,4 +379,118 @@ TEST(ShipCase, AViscousRunShedsBlobsAndResumesFromItsCheckpointToTheSameTraceByt
     while (!run->finished()) run->step();
   }
   EXPECT_EQ(bytesOf(out / "traces.csv"), bytesOf(ref / "traces.csv"));
+}
+
+namespace {
+
+// The numbers of a VTK file's DataArray (ASCII), in file order.
+std::vector<double> vtkValues(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  const auto b = text.find("format=\"ascii\">"), e = text.find("</DataArray>");
+  std::vector<double> v;
+  if (b == std::string::npos || e == std::string::npos) return v;
+  std::istringstream data(text.substr(b + 15, e - b - 15));
+  for (double x; data >> x;) v.push_back(x);
+  return v;
+}
+
+ShipCase viscousWithVorticity() {
+  ShipCase c;
+  c.name = "vorticity sink";
+  c.station_model = "flow";
+  c.viscous = true;
+  c.stations.count = 3;
+  c.dt = 0.01;
+  c.t_end = 0.12;
+  c.heel_deg = 5;
+  c.vorticity_stations = {0.5};
+  c.vorticity_times = {0.05, 0.1};
+  c.vorticity_cells = 40;
+  return c;
+}
+
+}  // namespace
+
+TEST(ShipCase, TheVorticitySinkGetsEveryFieldTheVtkFileGetsAtTheRequestedTimes) {
+  const auto out = scratch("vorticity_sink");
+  struct Seen {
+    long plane, step;
+    double t, chi;
+    std::vector<float> omega;
+    std::size_t body_loops;
+    std::filesystem::path vtk;
+  };
+  std::vector<Seen> seen;
+  RunPlacement placement;
+  placement.vorticity_sink = [&seen](const VorticitySnapshot& s) {
+    seen.push_back({s.plane, s.step, s.t, s.chi_over_length, s.grid.omega, s.view.body.size(), s.vtk_file});
+    return VorticityPicture{fmt::format("picture_{}.png", s.step), 2.5, ""};
+  };
+  {
+    auto run = makeShipRun(viscousWithVorticity(), out, placement);
+    while (!run->finished()) run->step();
+  }
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_EQ(seen[0].step, 5);  // the first step at or after 0.05 s and 0.1 s, dt 0.01 s
+  EXPECT_EQ(seen[1].step, 10);
+  EXPECT_NEAR(seen[0].t, 0.05, 1e-9);
+  EXPECT_NEAR(seen[1].t, 0.10, 1e-9);
+  for (const Seen& s : seen) {
+    EXPECT_NEAR(s.chi, 0.5, 0.26) << "3 planes along the hull: the middle one";
+    EXPECT_GE(s.body_loops, 1u);
+    ASSERT_TRUE(std::filesystem::exists(s.vtk)) << s.vtk;
+    EXPECT_EQ(s.vtk.filename().string(), fmt::format("vorticity_{}_{:06d}.vti", s.plane, s.step));
+    // The sink's grid is the file's: value for value (the file's ASCII keeps 6 significant digits).
+    const std::vector<double> file = vtkValues(s.vtk);
+    ASSERT_EQ(file.size(), s.omega.size());
+    double largest = 0;
+    for (std::size_t i = 0; i < file.size(); ++i) {
+      EXPECT_NEAR(file[i], s.omega[i], 1e-5 * std::abs(s.omega[i]) + 1e-30) << i;
+      largest = std::max(largest, std::abs(file[i]));
+    }
+    EXPECT_GT(largest, 0.0) << "a viscous plane has shed vorticity by then";
+  }
+  std::ifstream f(out / "summary.json");
+  const auto j = nlohmann::json::parse(f);
+  std::vector<std::string> files = j["vorticity_files"];
+  EXPECT_NE(std::find(files.begin(), files.end(), "picture_5.png"), files.end());
+  EXPECT_NE(std::find(files.begin(), files.end(), seen[1].vtk.filename().string()), files.end());
+  ASSERT_EQ(j["vorticity_pictures"].size(), 2u);
+  EXPECT_EQ(j["vorticity_pictures"][1]["file"], "picture_10.png");
+  EXPECT_EQ(j["vorticity_pictures"][1]["vtk"], seen[1].vtk.filename().string());
+  EXPECT_DOUBLE_EQ(j["vorticity_pictures"][1]["range_per_s"].get<double>(), 2.5);
+}
+
+TEST(ShipCase, AFailingVorticitySinkCostsThePicturesOnlyAndIsReportedOnce) {
+  const auto out = scratch("vorticity_sink_fails");
+  int calls = 0;
+  RunPlacement placement;
+  placement.vorticity_sink = [&calls](const VorticitySnapshot&) -> VorticityPicture {
+    ++calls;
+    throw std::runtime_error("no off-screen context");
+  };
+  ShipCase c = viscousWithVorticity();
+  {
+    auto run = makeShipRun(c, out, placement);
+    while (!run->finished()) run->step();
+  }
+  EXPECT_EQ(calls, 1);
+  std::ifstream f(out / "summary.json");
+  const auto j = nlohmann::json::parse(f);
+  EXPECT_EQ(j["status"], "finished");
+  EXPECT_EQ(j["vorticity_files"].size(), 2u) << "both VTK files";
+  EXPECT_NE(j["vorticity_pictures_note"].get<std::string>().find("no off-screen context"), std::string::npos);
+  EXPECT_FALSE(j.contains("vorticity_pictures"));
+
+  // output.vorticity_png = false: the sink is not called at all.
+  c.vorticity_png = false;
+  calls = 0;
+  {
+    auto run = makeShipRun(c, scratch("vorticity_no_png"), placement);
+    while (!run->finished()) run->step();
+  }
+  EXPECT_EQ(calls, 0);
 }
