@@ -63,7 +63,7 @@ constexpr int kPictureWidth = 960, kPictureHeight = 480;
 // the free surface; blobs off (the field shows them).
 render::SectionFlowFigure vorticityFigure(const cases::VorticitySnapshot& s, double range) {
   render::SectionFlowFigure f;
-  f.title = fmt::format("Plane {}   chi/L = {:.3f}   t = {:.3f} s   vorticity, colours +-{:.3g} 1/s", s.plane,
+  f.title = fmt::format("Plane {}   chi/L = {:.3f}   t = {:.3f} s   vorticity, colours \u00b1{:.3g} 1/s", s.plane,
                         s.chi_over_length, s.t, range);
   const section::VorticityGrid& g = s.grid;
   f.omega.x0 = g.y0, f.omega.y0 = g.z0, f.omega.dx = g.dy, f.omega.dy = g.dz;

@@ -1,7 +1,8 @@
-// ssfsrvm_png_check FILE.png [--width W] [--height H] [--min-fraction F] [--has x,y,w,h,r,g,b]...
+// ssfsrvm_png_check FILE.png [--width W] [--height H] [--min-fraction F] [--tolerance T] [--has x,y,w,h,r,g,b]...
 // Exit 0 when the PNG exists, has the expected size and is not blank: at least F (default 0.2)
 // of its pixels differ from its most frequent colour, and its colours vary; every --has rectangle
-// holds at least 20 pixels within 40 of the colour r,g,b (a panel's typical colour is drawn there).
+// holds at least 20 pixels within T (default 40) of the colour r,g,b in every channel (a panel's
+// typical colour is drawn there).
 #include "render/image.hpp"
 
 #include <algorithm>
@@ -13,12 +14,13 @@
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s FILE.png [--width W] [--height H] [--min-fraction F]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s FILE.png [--width W] [--height H] [--min-fraction F] [--tolerance T] [--has x,y,w,h,r,g,b]\n", argv[0]);
     return 2;
   }
   int width = -1;
   int height = -1;
   double minFraction = 0.2;
+  int tolerance = 40;
   struct Has { int x, y, w, h, r, g, b; };
   std::vector<Has> has;
   for (int i = 2; i + 1 < argc; i += 2) {
@@ -26,6 +28,7 @@ int main(int argc, char** argv) {
     if (a == "--width") width = std::atoi(argv[i + 1]);
     else if (a == "--height") height = std::atoi(argv[i + 1]);
     else if (a == "--min-fraction") minFraction = std::atof(argv[i + 1]);
+    else if (a == "--tolerance") tolerance = std::atoi(argv[i + 1]);
     else if (a == "--has") {
       Has h{};
       if (std::sscanf(argv[i + 1], "%d,%d,%d,%d,%d,%d,%d", &h.x, &h.y, &h.w, &h.h, &h.r, &h.g, &h.b) != 7) return 2;
@@ -56,9 +59,9 @@ int main(int argc, char** argv) {
       for (int y = h.y; y < std::min(img.height, h.y + h.h); ++y)
         for (int x = h.x; x < std::min(img.width, h.x + h.w); ++x) {
           const auto p = img.at(x, y);
-          if (std::abs(p.r - h.r) <= 40 && std::abs(p.g - h.g) <= 40 && std::abs(p.b - h.b) <= 40) ++n;
+          if (std::abs(p.r - h.r) <= tolerance && std::abs(p.g - h.g) <= tolerance && std::abs(p.b - h.b) <= tolerance) ++n;
         }
-      std::printf("  region %d,%d %dx%d: %d pixels near %d,%d,%d\n", h.x, h.y, h.w, h.h, n, h.r, h.g, h.b);
+      std::printf("  region %d,%d %dx%d: %d pixels within %d of %d,%d,%d\n", h.x, h.y, h.w, h.h, n, tolerance, h.r, h.g, h.b);
       if (n < 20) {
         std::fprintf(stderr, "expected colour %d,%d,%d missing in region %d,%d %dx%d\n", h.r, h.g, h.b, h.x, h.y, h.w, h.h);
         return 1;
