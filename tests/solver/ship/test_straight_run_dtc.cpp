@@ -3,12 +3,15 @@
 // dtc_fhr_mashcon2019_ship_in_waves/ (SOURCES.md). The measured means come from the records by the
 // same code that averages our runs (steadyMeans). The agreement is NOT there: the inviscid 2-D+t
 // planes carry no longitudinal (return) flow under the hull, which is what makes a ship squat in
-// shallow water; what they do carry, the sections' breathing as they pass, lifts the bow. This test
-// records the errors of the committed method and fails when any gets worse than the committed
-// figure (issue 7): a regression guard, not a validation.
+// subcritical shallow water (Tuck 1966; C2's depth Froude number is 0.49); what they do carry, the
+// sections' breathing as they pass, lifts the bow. The body pressure's quadratic term -rho |u|^2 / 2
+// (issue 7; solver/section/README.md, "Squat") sinks the hull, the right sign, by 0.5 mm in C2: it
+// does not turn the sign. This test records the errors of the committed method and fails when any
+// gets worse than the committed figure (issue 7): a regression guard, not a validation.
 //
 // Numerics here: 10 planes, 40 body panels, dt 0.08 s (CI's budget: C1 32 s, C2 20 s simulated,
-// 650 steps, about 45 CPU seconds together). Convergence (C2; sinkage mm, trim mm/m):
+// 650 steps, about 2 CPU minutes together on the shared machine). Convergence before the quadratic
+// term (C2; sinkage mm, trim mm/m):
 // 10 planes/40 panels/dt 0.08 -2.942, +11.516; 16/60/0.04 (the case file) -2.541, +11.636;
 // 25/60/0.04 -2.535, +11.621. The case file is converged in planes (0.2 %); these cheap numerics
 // are 16 % off in sinkage, 1 % in trim, far inside the errors held. C1 at the case file's numerics
@@ -57,11 +60,14 @@ TEST(StraightRunDtc, C1AndC2ErrorsDoNotGrow) {
     const char* test;
     double t_end, sinkage_error, trim_error;  // |error| of the committed method, per cent, with a margin
   };
-  // Measured (2026-12-14), sinkage + down, trim < 0 by the bow; measured means in brackets:
-  // C1 sinkage -0.072 mm (+0.727), trim +3.876 mm/m (-0.074): errors -110 %, +5341 %;
-  // C2 sinkage -2.942 mm (+6.665), trim +11.516 mm/m (-0.836): errors -144 %, +1478 %.
+  // Measured (2026-12-14, with the quadratic body pressure), sinkage + down, trim < 0 by the bow;
+  // measured means in brackets:
+  // C1 sinkage +0.005 mm (+0.727), trim +3.904 mm/m (-0.074): errors -99.3 %, +5379 %;
+  // C2 sinkage -2.423 mm (+6.665), trim +11.640 mm/m (-0.836): errors -136.4 %, +1492 %.
+  // Before it (linear body pressure): C1 -0.072 mm, +3.876 mm/m (-110 %, +5341 %); C2 -2.942 mm,
+  // +11.516 mm/m (-144 %, +1478 %): the sinkage errors fell, the trims grew by 0.7 % and 0.9 %.
   // The ship rises and trims by the stern where it sinks and trims by the bow.
-  for (const Committed& k : {Committed{"C1", 32.0, 115, 5400}, Committed{"C2", 20.0, 150, 1500}}) {
+  for (const Committed& k : {Committed{"C1", 32.0, 105, 5450}, Committed{"C2", 20.0, 140, 1520}}) {
     ShipCase c;
     ParamTable t;
     declareShipCase(t, c);
