@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "app/cli/commands.hpp"
+#include "solver/analysis/ensemble.hpp"
 #include "solver/common/error.hpp"
 #include "solver/section/loads.hpp"
 #include "solver/section/shapes2d.hpp"
@@ -34,6 +35,8 @@ struct SectionWaveOptions {
   std::string record, out;
   double model_distance = 7.0, reflection_time = 0;
   bool json = false;
+  int seeds = 1;
+  std::uint64_t seed0 = 1;
 };
 
 nlohmann::json harmonicJson(const analysis::Harmonic& h) {
@@ -49,9 +52,10 @@ void addWavesCommand(CLI::App& app, Runner& run) {
       "section",
       "A rectangle with rounded bilges (default: the NTNU section and flume) free in sway, heave and roll in regular "
       "beam waves from a pressure patch on the starboard (-y) side, calibrated in the tank without the body to the "
-      "requested height at the body position; beaches at both ends; linear surface, inviscid. First-harmonic "
-      "amplitudes over a window of whole periods after the wave front's arrival. With --record: the same analysis "
-      "on a measured 3PPH record and the errors.");
+      "requested height at the body position; beaches at both ends; linear surface, inviscid (with --viscous: the "
+      "section's flow station with vortex blobs, --seeds seeded runs). First-harmonic amplitudes over a window of "
+      "whole periods after the wave front's arrival. With --record: the same analysis on a measured 3PPH record and "
+      "the errors.");
   static SectionWaveOptions o;
   sc->add_option("--period", o.period, "Wave period (s)")->required();
   sc->add_option("--height", o.height, "Incident wave height H at the body position (m)")->capture_default_str();
@@ -86,6 +90,18 @@ void addWavesCommand(CLI::App& app, Runner& run) {
   sc->add_option("--model-distance", o.model_distance, "With --record: wavemaker to model (m)")->capture_default_str();
   sc->add_option("--reflection-time", o.reflection_time,
                  "With --record: window end after the arrival (s; 0: the README's 12.0 m / deep-water c_g)");
+  sc->add_flag("--viscous", o.spec.viscous,
+               "Random vortex method on the section's flow station (eddy damping): --seeds seeded runs in parallel, "
+               "the amplitudes as the ensemble mean with its 95% t-interval");
+  sc->add_option("--nu", o.spec.nu, "Kinematic viscosity (m^2/s), with --viscous")->capture_default_str();
+  sc->add_option("--core", o.spec.core, "Blob core radius (m), with --viscous; 0: the mean wetted panel length")
+      ->capture_default_str();
+  sc->add_option("--seeds", o.seeds, "Seeded viscous runs, with --viscous")->capture_default_str();
+  sc->add_option("--first-seed", o.seed0, "Seed of the first run (then +1, +2, ...), with --viscous")->capture_default_str();
+  sc->add_flag("--quadratic-pressure", o.spec.quadratic_pressure,
+               "Inviscid: the body pressure's quadratic term -rho |u|^2/2 in the load (the viscous load carries it anyway)");
+  sc->add_flag("--station", o.spec.station,
+               "Inviscid: step the body on the flow station as the viscous mode does (velocity Verlet), not RK4");
   sc->add_option("--out", o.out, "CSV of the simulated record (t_s, sway_m, heave_m, roll_deg, wave_m)");
   sc->add_flag("--json", o.json, "Print JSON (keys waves, measured, errors, ...)");
   sc->callback([&run] {
@@ -97,6 +113,10 @@ void addWavesCommand(CLI::App& app, Runner& run) {
       positive("--draft", o.draft);
       positive("--gyradius", o.gyradius);
       positive("--model-length", o.model_length);
+      if (o.spec.viscous) positive("--nu", o.spec.nu);
+      if (o.spec.core < 0) throw InputError("--core", fmt::format("must not be negative, got {}", o.spec.core));
+      if (o.seeds < 1) throw InputError("--seeds", fmt::format("need at least 1, got {}", o.seeds));
+      if (o.seeds > 1 && !o.spec.viscous) throw InputError("--seeds", "more than one seed needs --viscous (inviscid runs repeat)");
       if (o.sway_spring < 0) throw InputError("--sway-spring", "must not be negative");
       if (o.rig_damping < 0) throw InputError("--rig-damping", "must not be negative");
       if (!(o.bilge_radius >= 0 && o.bilge_radius < 0.5 * std::min(o.beam, 2 * o.draft)))
@@ -128,8 +148,14 @@ void addWavesCommand(CLI::App& app, Runner& run) {
           s.window_to = measured->window[1] - measured->arrival;
         }
       }
-      const waves::SectionWaveResult r = waves::runSectionInWaves(body, s);
+      std::optional<waves::SectionWaveEnsemble> ens;
+      if (s.viscous) ens = waves::runSectionInWavesEnsemble(body, s, o.seeds, o.seed0);
+      const waves::SectionWaveResult r = ens ? ens->runs.front() : waves::runSectionInWaves(body, s);
+      // The figures: the run's amplitudes, or the ensemble means.
+      double amp[3] = {r.sway.amplitude(), r.heave.amplitude(), r.roll.amplitude()};
+      if (ens) amp[0] = ens->sway.mean, amp[1] = ens->heave.mean, amp[2] = ens->roll.mean;
       if (!o.out.empty()) {
+        // Viscous: the first seed's record.
         std::ofstream f(o.out);
         if (!f) throw InputError(o.out, "cannot write the file");
         f << "t_s,sway_m,heave_m,roll_deg,wave_m\n";
@@ -141,8 +167,7 @@ void addWavesCommand(CLI::App& app, Runner& run) {
       const analysis::Harmonic* sim[3] = {&r.sway, &r.heave, &r.roll};
       const char* names[3] = {"sway", "heave", "roll"};
       nlohmann::json j;
-      j["waves"] = {{"roll_amplitude_rad", r.roll.amplitude()}, {"heave_amplitude_m", r.heave.amplitude()},
-                    {"sway_amplitude_m", r.sway.amplitude()}, {"wave_amplitude_m", r.calibration_amplitude},
+      j["waves"] = {{"roll_amplitude_rad", amp[2]}, {"heave_amplitude_m", amp[1]}, {"sway_amplitude_m", amp[0]}, {"wave_amplitude_m", r.calibration_amplitude},
                     {"period_s", o.period}, {"window_s", {r.window[0], r.window[1]}}};
       j["patch"] = {{"amplitude_pa", r.patch_amplitude}, {"calibrated", r.calibrated}, {"y0_m", -s.patch_distance * r.wavelength},
                     {"half_width_m", s.patch_half_width * r.wavelength}};
@@ -151,13 +176,26 @@ void addWavesCommand(CLI::App& app, Runner& run) {
       j["mass_kg_m"] = s.body.mass;
       j["nodes"] = r.nodes;
       for (int k = 0; k < 3; ++k) j["simulated"][names[k]] = harmonicJson(*sim[k]);
+      const analysis::Interval* band[3] = {nullptr, nullptr, nullptr};
+      if (ens) {
+        band[0] = &ens->sway, band[1] = &ens->heave, band[2] = &ens->roll;
+        nlohmann::json per = nlohmann::json::array();
+        for (const auto& one : ens->runs)
+          per.push_back({{"seed", one.seed}, {"sway_amplitude_m", one.sway.amplitude()}, {"heave_amplitude_m", one.heave.amplitude()},
+                         {"roll_amplitude_rad", one.roll.amplitude()}, {"blobs", one.blobs}, {"circulation_total", one.circulation_total}});
+        j["viscous"] = {{"nu_m2_s", s.nu}, {"core_m", r.core}, {"seeds", per}};
+        for (int k = 0; k < 3; ++k) j["viscous"][names[k]] = analysis::intervalJson(*band[k]);
+        j["simulated_note"] = "simulated: the first seed's harmonics; waves: the ensemble means";
+      }
       if (measured) {
         const analysis::Harmonic* mea[3] = {&measured->sway, &measured->heave, &measured->roll};
         j["measured"]["window_s"] = {measured->window[0], measured->window[1]};
         j["measured"]["wavemaker_start_s"] = measured->wavemaker_start;
         for (int k = 0; k < 3; ++k) {
           j["measured"][names[k]] = harmonicJson(*mea[k]);
-          j["errors"][names[k]] = sim[k]->amplitude() / mea[k]->amplitude() - 1;
+          j["errors"][names[k]] = amp[k] / mea[k]->amplitude() - 1;
+          if (ens && band[k]->n_seeds > 1)
+            j["errors_interval"][names[k]] = {band[k]->low / mea[k]->amplitude() - 1, band[k]->high / mea[k]->amplitude() - 1};
         }
       }
       if (o.json) {
@@ -170,16 +208,23 @@ void addWavesCommand(CLI::App& app, Runner& run) {
                  r.calibrated ? "calibrated" : "as given", r.calibration_amplitude);
       fmt::print("window {:.4g} .. {:.4g} s ({} periods; front arrives at {:.4g} s)\n", r.window[0], r.window[1], r.roll.periods,
                  r.arrival);
+      if (ens) {
+        fmt::print("viscous: nu {:.3g} m^2/s, core {:.4g} m, {} seeds from {}\n", s.nu, r.core, o.seeds, o.seed0);
+        for (const auto& one : ens->runs)
+          fmt::print("seed {:3d}: sway {:.5g} m  heave {:.5g} m  roll {:.5g} deg  blobs {}\n", one.seed, one.sway.amplitude(),
+                     one.heave.amplitude(), one.roll.amplitude() / kDeg, one.blobs);
+      }
       for (int k = 0; k < 3; ++k) {
         const double scale = k == 2 ? 1 / kDeg : 1.0;
         const char* unit = k == 2 ? "deg" : "m";
+        std::string line = fmt::format("{:5} {:.5g} {}", names[k], amp[k] * scale, unit);
+        if (band[k] && band[k]->n_seeds > 1)
+          line += fmt::format(" [{:.5g}, {:.5g}] (95%, {} seeds)", band[k]->low * scale, band[k]->high * scale, band[k]->n_seeds);
         if (measured) {
           const analysis::Harmonic* mea[3] = {&measured->sway, &measured->heave, &measured->roll};
-          fmt::print("{:5} {:.5g} {} (measured {:.5g} {}, {:+.1f} %)\n", names[k], sim[k]->amplitude() * scale, unit,
-                     mea[k]->amplitude() * scale, unit, 100 * (sim[k]->amplitude() / mea[k]->amplitude() - 1));
-        } else {
-          fmt::print("{:5} {:.5g} {}\n", names[k], sim[k]->amplitude() * scale, unit);
+          line += fmt::format(" (measured {:.5g} {}, {:+.1f} %)", mea[k]->amplitude() * scale, unit, 100 * (amp[k] / mea[k]->amplitude() - 1));
         }
+        fmt::print("{}\n", line);
       }
       if (measured)
         fmt::print("measured window {:.4g} .. {:.4g} s ({} periods; wavemaker starts at {:.4g} s)\n", measured->window[0],

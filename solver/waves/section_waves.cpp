@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <fmt/format.h>
 
 #include "solver/common/error.hpp"
+#include "solver/section/flow_station.hpp"
 #include "solver/section/free_surface.hpp"
 #include "solver/section/shapes2d.hpp"
 
@@ -33,6 +35,8 @@ void checkSpec(const Contour& body, const SectionWaveSpec& s) {
     throw InputError("waves.patch_half_width", "the patch must not reach the body position (half width < distance)");
   if (s.window_to != 0 && !(s.window_to > s.window_from))
     throw InputError("waves.window", fmt::format("the window's end {} s must follow its start {} s", s.window_to, s.window_from));
+  if (s.viscous && !(s.nu > 0)) throw InputError("waves.nu", fmt::format("must be positive, got {}", s.nu));
+  if (s.core < 0) throw InputError("waves.core", fmt::format("must not be negative, got {}", s.core));
   checkSection(body, "section");
 }
 
@@ -58,6 +62,7 @@ Tank makeTank(const Contour& body, const SectionWaveSpec& s, SectionWaveResult& 
   t.flow.g = s.g;
   t.flow.ref = s.centre_of_gravity;
   t.flow.smooth_every = s.smooth_every;
+  t.flow.body_quadratic = s.quadratic_pressure && !s.viscous;
   auto& d = t.flow.domain;
   d.depth = s.depth;
   d.half_length = std::max((s.patch_distance + s.patch_half_width) * lam, half_beam) + (s.beach_gap + s.beach_wavelengths) * lam;
@@ -83,6 +88,89 @@ Tank makeTank(const Contour& body, const SectionWaveSpec& s, SectionWaveResult& 
   // One step past the window so that its last sample is not cut off by rounding the step count.
   t.t_end = std::max(s.duration, r.window[1] + t.dt);
   return t;
+}
+
+// The body free on a flow station, stepped as ShipDriver::step steps the ship (ship/ship_run.cpp):
+// x1 = x0 + dt v0 + dt^2 a0 / 2, the fluid advanced along that path with the predicted velocity
+// v0 + dt a0, the loads at the end, then v1 = v0 + dt (a0 + a1) / 2. Accelerations of the free DOFs
+// from (M + A) a = rest + weight + rig (the station's rest holds the hydrostatic load). The record has
+// t, x, v and the probe; its load columns stay empty.
+Record runStationFree(const Contour& body, const SectionWaveSpec& s, const Tank& t, double probe_y, SectionWaveResult& r) {
+  StationSpec ss;
+  ss.flow = t.flow;
+  ss.viscous = s.viscous;
+  ss.nu = s.nu;
+  ss.core = s.core;
+  ss.seed = s.seed;
+  ss.quadratic_pressure = s.quadratic_pressure;
+  ss.dt = t.dt;
+  auto station = makeFlowStation(ss);
+  station->setSection({body}, s.centre_of_gravity);
+  Mat3d M = Mat3d::Zero();
+  M.diagonal() << s.body.mass, s.body.mass, s.body.inertia;
+  const Vec3d weight(0, -s.body.mass * s.g, 0);
+  auto accelerations = [&](const SectionLoads& l, const Vec3d& x, const Vec3d& v) {
+    const Vec3d rhs = l.rest + weight - s.body.rig_stiffness * x - s.body.rig_damping * v;
+    const Mat3d total = M + l.added_mass;
+    std::vector<int> fr;
+    for (int k = 0; k < 3; ++k)
+      if (s.body.free[static_cast<std::size_t>(k)]) fr.push_back(k);
+    Vec3d acc = Vec3d::Zero();
+    if (fr.empty()) return acc;
+    Eigen::MatrixXd S(fr.size(), fr.size());
+    Eigen::VectorXd b(fr.size());
+    for (std::size_t i = 0; i < fr.size(); ++i) {
+      b(static_cast<Eigen::Index>(i)) = rhs(fr[i]);
+      for (std::size_t j = 0; j < fr.size(); ++j) S(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = total(fr[i], fr[j]);
+    }
+    const Eigen::VectorXd a = S.partialPivLu().solve(b);
+    for (std::size_t i = 0; i < fr.size(); ++i) acc(fr[i]) = a(static_cast<Eigen::Index>(i));
+    return acc;
+  };
+  // The surface node nearest the probe (the nodes stay: the section is set once).
+  std::size_t probe = 0;
+  {
+    const StationView v = station->view();
+    for (std::size_t i = 1; i < v.surface.size(); ++i)
+      if (std::abs(v.surface[i][0] - probe_y) < std::abs(v.surface[probe][0] - probe_y)) probe = i;
+  }
+  Record rec;
+  rec.probe.resize(1);
+  rec.probe_y.push_back(station->view().surface[probe][0]);
+  Kinematics k;
+  Vec3d a = accelerations(station->loads(0, k), k.x, k.v);
+  auto record = [&](double time) {
+    rec.t.push_back(time);
+    rec.x.push_back(k.x);
+    rec.v.push_back(k.v);
+    rec.probe[0].push_back(station->view().surface[probe][1]);
+  };
+  record(0);
+  const int steps = static_cast<int>(std::lround(t.t_end / t.dt));
+  for (int n = 0; n < steps; ++n) {
+    const double time = n * t.dt, dt = t.dt;
+    StepMotion m;
+    m.start = k;
+    m.end.x = k.x + dt * k.v + 0.5 * dt * dt * a;
+    m.end.v = k.v + dt * a;
+    m.dt = dt;
+    station->advance(time, dt, m);
+    const Vec3d a1 = accelerations(station->loads(time + dt, m.end), m.end.x, m.end.v);
+    k.x = m.end.x;
+    k.v += 0.5 * dt * (a + a1);
+    k.a = a = a1;
+    if (!k.x.allFinite() || !k.v.allFinite())
+      throw NumericalFault(fmt::format("non-finite body motion at t = {:.4g} s", time + dt), "reduce waves.steps_per_period");
+    record(time + dt);
+  }
+  r.nodes = station->view().surface.size();
+  if (s.viscous) {
+    const StationView v = station->view();
+    r.core = v.core;
+    r.blobs = v.blobs.size();
+    r.circulation_total = v.circulation_total;
+  }
+  return rec;
 }
 
 }  // namespace
@@ -117,10 +205,15 @@ SectionWaveResult runSectionInWaves(const Contour& body, const SectionWaveSpec& 
     r.calibrated = true;
   }
   t.flow.patch->amplitude = r.patch_amplitude;
-  const SectionFlow flow(&body, t.flow);
-  r.nodes = flow.domain().size();
-  Kinematics rest;
-  r.record = runFree(flow, s.body, rest, t.t_end, t.dt, {-0.5 * r.wavelength});
+  r.seed = s.seed;
+  if (s.station || s.viscous) {
+    r.record = runStationFree(body, s, t, -0.5 * r.wavelength, r);
+  } else {
+    const SectionFlow flow(&body, t.flow);
+    r.nodes = flow.domain().size();
+    Kinematics rest;
+    r.record = runFree(flow, s.body, rest, t.t_end, t.dt, {-0.5 * r.wavelength});
+  }
   std::vector<double> x[3];
   for (const auto& v : r.record.x)
     for (int k = 0; k < 3; ++k) x[k].push_back(v(k));
@@ -129,6 +222,44 @@ SectionWaveResult runSectionInWaves(const Contour& body, const SectionWaveSpec& 
   r.roll = analysis::firstHarmonic(r.record.t, x[2], r.omega, r.window[0], r.window[1], "roll");
   r.window[0] = r.roll.t0;
   return r;
+}
+
+SectionWaveEnsemble runSectionInWavesEnsemble(const Contour& body, const SectionWaveSpec& spec, int seeds, std::uint64_t seed0) {
+  if (seeds < 1) throw InputError("--seeds", fmt::format("need at least 1, got {}", seeds));
+  SectionWaveSpec s = spec;
+  bool calibrated = false;
+  if (!(s.patch_amplitude > 0)) {
+    // One calibration for all seeds (no body, no blobs: the same for each).
+    SectionWaveResult c;
+    const double trial = s.rho * s.g * 0.5 * s.height;
+    const double a = emptyTankAmplitude(body, s, trial, c);
+    if (!(a > 0)) throw InputError("waves", "the patch made no wave at the body position (empty-tank run)");
+    s.patch_amplitude = trial * 0.5 * s.height / a;
+    calibrated = true;
+  }
+  SectionWaveEnsemble e;
+  e.runs.resize(static_cast<std::size_t>(seeds));
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(seeds));
+  // Each seed its own station and generator: the results do not depend on the threads.
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int i = 0; i < seeds; ++i) {
+    try {
+      SectionWaveSpec si = s;
+      si.seed = seed0 + static_cast<std::uint64_t>(i);
+      e.runs[static_cast<std::size_t>(i)] = runSectionInWaves(body, si);
+      e.runs[static_cast<std::size_t>(i)].calibrated = calibrated;
+    } catch (...) {
+      errors[static_cast<std::size_t>(i)] = std::current_exception();
+    }
+  }
+  for (auto& err : errors)
+    if (err) std::rethrow_exception(err);
+  std::vector<double> a[3];
+  for (const auto& r : e.runs) a[0].push_back(r.sway.amplitude()), a[1].push_back(r.heave.amplitude()), a[2].push_back(r.roll.amplitude());
+  e.sway = analysis::meanInterval(a[0]);
+  e.heave = analysis::meanInterval(a[1]);
+  e.roll = analysis::meanInterval(a[2]);
+  return e;
 }
 
 }  // namespace ssfsrvm::waves

@@ -5,8 +5,13 @@
 // the body: linear, so one run at a trial amplitude scales to the requested wave height at the body
 // position. The responses are first harmonics over a window of whole periods, fixed relative to the arrival
 // of the wave front (patch distance / group velocity), as the flume records are analysed (flume_record.hpp).
+// Viscous mode: the same tank on the section's flow station with vortex blobs (section/flow_station.hpp,
+// as the ship's planes), the body stepped as the ship driver steps it (velocity Verlet on the station's
+// loads); seeded, so a figure is an ensemble over seeds (runSectionInWavesEnsemble).
+#include <cstdint>
 #include <vector>
 
+#include "solver/analysis/ensemble.hpp"
 #include "solver/analysis/harmonic.hpp"
 #include "solver/section/body_motion.hpp"
 #include "solver/section/section_flow.hpp"
@@ -36,6 +41,16 @@ struct SectionWaveSpec {
   int body_panels = 80;
   int smooth_every = 10;
   double patch_amplitude = 0;      // Pa; > 0: used as given (no calibration run)
+  // The run with the body on the flow station (always when viscous; inviscid: the check of that path
+  // against the RK4 of runFree). The empty-tank calibration is inviscid either way (no body, no blobs).
+  bool station = false;
+  // The body pressure's quadratic term -rho |u|^2 / 2 in the inviscid rest (FlowSpec::body_quadratic), in
+  // either path; the viscous station never adds it (its vortex-force load carries it). Off: linear.
+  bool quadratic_pressure = false;
+  bool viscous = false;            // random vortex method on (section/vortex)
+  double nu = 1.0e-6;              // m^2/s
+  double core = 0;                 // m; 0: the station's choice (mean wetted panel length, >= sqrt(2 nu dt))
+  std::uint64_t seed = 1;
 };
 
 struct SectionWaveResult {
@@ -48,6 +63,18 @@ struct SectionWaveResult {
   analysis::Harmonic sway, heave, roll;
   section::Record record;            // the run with the body; probe 0 on the weather side, half a wavelength out
   std::size_t nodes = 0;
+  // Viscous mode: the seed, the blob core and the blobs and their total circulation at the end.
+  std::uint64_t seed = 0;
+  double core = 0;
+  std::size_t blobs = 0;
+  double circulation_total = 0;
+};
+
+// Seeds seed0, seed0 + 1, ... of one viscous spec (one shared calibration run), in parallel; the
+// amplitudes as ensemble means with their 95 % t-intervals (one seed: unbounded).
+struct SectionWaveEnsemble {
+  std::vector<SectionWaveResult> runs;
+  analysis::Interval sway, heave, roll;  // first-harmonic amplitudes, m, m, rad
 };
 
 // The first-harmonic wave amplitude (omega the patch's) at y in the plane `tank` without a body, its
@@ -62,5 +89,9 @@ SectionWaveResult runSectionInWaves(const section::Contour& body, const SectionW
 // body, for the patch amplitude `pressure` (Pa). Sets r's wave figures and window.
 double emptyTankAmplitude(const section::Contour& body, const SectionWaveSpec& spec, double pressure,
                           SectionWaveResult& r);
+
+// InputError for seeds < 1 or a bad spec.
+SectionWaveEnsemble runSectionInWavesEnsemble(const section::Contour& body, const SectionWaveSpec& spec, int seeds,
+                                              std::uint64_t seed0);
 
 }  // namespace ssfsrvm::waves

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <fmt/format.h>
 #include <string>
 
 #include "ntnu_waves.hpp"
@@ -66,6 +67,47 @@ TEST(SectionWaves, HeldBodyDoesNotMove) {
   EXPECT_LT(r.roll.amplitude(), 1e-12);
 }
 
+// The flow-station path (the ship driver's velocity Verlet on the station's loads, the viscous mode's
+// path) against runFree's RK4 on the same linear problem, at the coarse resolution: the two schemes'
+// difference, measured +0.44 % (sway), +0.11 % (heave), +0.29 % (roll) here; 1 % allowed.
+TEST(SectionWaves, StationPathMatchesRk4) {
+  Eigen::setNbThreads(1);
+  SectionWaveSpec s = coarse();
+  const SectionWaveResult a = runSectionInWaves(test::ntnuSection(), s);
+  s.station = true;
+  const SectionWaveResult b = runSectionInWaves(test::ntnuSection(), s);
+  EXPECT_NEAR(b.patch_amplitude, a.patch_amplitude, 1e-12 * a.patch_amplitude);
+  fmt::print("station / RK4 - 1: sway {:+.2f} %, heave {:+.2f} %, roll {:+.2f} %\n", 100 * (b.sway.amplitude() / a.sway.amplitude() - 1),
+             100 * (b.heave.amplitude() / a.heave.amplitude() - 1), 100 * (b.roll.amplitude() / a.roll.amplitude() - 1));
+  EXPECT_NEAR(b.sway.amplitude() / a.sway.amplitude(), 1, 0.01);
+  EXPECT_NEAR(b.heave.amplitude() / a.heave.amplitude(), 1, 0.01);
+  EXPECT_NEAR(b.roll.amplitude() / a.roll.amplitude(), 1, 0.01);
+}
+
+// Viscous: a run repeats from its seed bit for bit, another seed gives another run, and the ensemble's
+// runs are the single runs of their seeds (threads do not matter); blobs are made.
+TEST(SectionWaves, ViscousRunRepeatsFromItsSeed) {
+  Eigen::setNbThreads(1);
+  SectionWaveSpec s = coarse();
+  s.viscous = true;
+  s.patch_distance = 1.0;  // short: the front arrives after 2.4 s
+  s.window_from = 0, s.window_to = 1.2;
+  s.seed = 7;
+  const SectionWaveResult a = runSectionInWaves(test::ntnuSection(), s);
+  EXPECT_GT(a.blobs, 0u);
+  EXPECT_GT(a.core, 0);
+  const SectionWaveEnsemble e = runSectionInWavesEnsemble(test::ntnuSection(), s, 2, 7);
+  ASSERT_EQ(e.runs.size(), 2u);
+  EXPECT_EQ(e.runs[0].seed, 7u);
+  EXPECT_EQ(e.runs[1].seed, 8u);
+  EXPECT_EQ(e.runs[0].roll.amplitude(), a.roll.amplitude());
+  EXPECT_EQ(e.runs[0].sway.amplitude(), a.sway.amplitude());
+  EXPECT_EQ(e.runs[0].record.x.back(), a.record.x.back());
+  EXPECT_NE(e.runs[1].record.x.back()(2), a.record.x.back()(2));
+  EXPECT_EQ(e.roll.n_seeds, 2);
+  EXPECT_NEAR(e.roll.mean, 0.5 * (e.runs[0].roll.amplitude() + e.runs[1].roll.amplitude()), 1e-15);
+}
+
 TEST(SectionWaves, BadInputSaysWhat) {
   SectionWaveSpec s = coarse();
   s.period = 0;
@@ -82,4 +124,12 @@ TEST(SectionWaves, BadInputSaysWhat) {
   s = coarse();
   s.window_from = 5, s.window_to = 4;
   expectInputError(s, "waves.window");
+  s = coarse();
+  s.viscous = true;
+  s.nu = 0;
+  expectInputError(s, "waves.nu");
+  s = coarse();
+  s.core = -1;
+  expectInputError(s, "waves.core");
+  EXPECT_THROW(runSectionInWavesEnsemble(test::ntnuSection(), coarse(), 0, 1), InputError);
 }
