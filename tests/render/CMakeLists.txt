@@ -1,6 +1,6 @@
 # Tests of render/ (off-screen, no display needed) and a windowed smoke test of the workbench.
 ssfsrvm_add_gtest(ssfsrvm_render_tests
-  SOURCES image_test.cpp geometry_test.cpp offscreen_render_test.cpp
+  SOURCES image_test.cpp geometry_test.cpp offscreen_render_test.cpp section_flow_picture_test.cpp
   LIBS ssfsrvm_render_offscreen
   LABELS render)
 
