@@ -107,15 +107,26 @@ void StationVortices::potentialRate(const std::vector<cplx>& z, std::vector<cplx
   }
 }
 
-std::vector<std::complex<double>> StationVortices::blobVelocity(const SectionFlow& flow, const std::vector<cplx>& f) const {
+std::vector<std::complex<double>> StationVortices::blobVelocity(const SectionFlow& flow, const std::vector<cplx>& f,
+                                                                std::array<std::vector<cplx>, 3>* modes) const {
   std::vector<cplx> w;
   velocity(z_, w);
   if (useFast(field_tol_, z_.size(), flow.domain().size())) {
+    if (modes && !flow.modePotential(0).empty()) {
+      // The boundary's velocity and the three mode velocities in one traversal of the element
+      // treecode (each the single call's result to the bit, CauchySolver::velocityAt).
+      auto all = flow.solver().velocityAt({&f, &flow.modePotential(0), &flow.modePotential(1), &flow.modePotential(2)}, z_,
+                                          field_tol_);
+      for (std::size_t j = 0; j < z_.size(); ++j) w[j] += all[0][j];
+      for (int k = 0; k < 3; ++k) (*modes)[static_cast<std::size_t>(k)] = std::move(all[static_cast<std::size_t>(k) + 1]);
+      return w;
+    }
     const auto wb = flow.solver().velocityAt(f, z_, field_tol_);
     for (std::size_t j = 0; j < z_.size(); ++j) w[j] += wb[j];
-    return w;
+  } else {
+    for (std::size_t j = 0; j < z_.size(); ++j) w[j] += flow.solver().velocityAt(f, z_[j]);
   }
-  for (std::size_t j = 0; j < z_.size(); ++j) w[j] += flow.solver().velocityAt(f, z_[j]);
+  if (modes) *modes = flow.modeVelocity(z_, field_tol_);
   return w;
 }
 

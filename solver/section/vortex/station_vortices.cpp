@@ -64,11 +64,36 @@ std::vector<double> StationVortices::slip(const SectionFlow& flow, const std::ve
   return s;
 }
 
+double StationVortices::distanceToContour(const Contour& body, cplx p) {
+  const auto& q = body.points;
+  double best = 1e300;
+  for (std::size_t i = 0, j = q.size() - 1; i < q.size(); j = i++) {
+    const cplx a(q[j].x(), q[j].y()), ab = cplx(q[i].x(), q[i].y()) - a;
+    const double u = std::clamp(((p - a) * std::conj(ab)).real() / std::norm(ab), 0.0, 1.0);
+    best = std::min(best, std::norm(p - (a + u * ab)));
+  }
+  return std::sqrt(best);
+}
+
+void StationVortices::setBodyBox(const Contour* body) {
+  if (!body || body->points.empty()) return;
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (const auto& p : body->points) x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+  box_lo_ = {x0, y0}, box_hi_ = {x1, y1};
+}
+
 void StationVortices::reflect(const SectionFlow& flow, const Contour* body, cplx from, cplx& to) const {
   const Domain& d = flow.domain();
-  if (body) {
+  // A move whose box misses the body's box crosses no segment of it, and a point outside the box
+  // is not inside: the tests below would find nothing (the same result, without the O(segments) loops).
+  auto boxMisses = [&](cplx a, cplx b) {
+    return std::max(a.real(), b.real()) < box_lo_.real() || std::min(a.real(), b.real()) > box_hi_.real() ||
+           std::max(a.imag(), b.imag()) < box_lo_.imag() || std::min(a.imag(), b.imag()) > box_hi_.imag();
+  };
+  if (body && !boxMisses(from, to)) {
     const auto& q = body->points;
     for (int pass = 0; pass < 2; ++pass) {  // twice: a mirror can land across another segment
+      if (boxMisses(from, to)) break;
       for (std::size_t i = 0, j = q.size() - 1; i < q.size(); j = i++) {
         const cplx a(q[j].x(), q[j].y()), b(q[i].x(), q[i].y());
         if (crosses(from, to, a, b)) {
@@ -77,7 +102,7 @@ void StationVortices::reflect(const SectionFlow& flow, const Contour* body, cplx
         }
       }
     }
-    if (inside(*body, to)) {
+    if (!boxMisses(to, to) && inside(*body, to)) {
       // The nearest segment's mirror.
       double best = 1e300;
       cplx m = to;
@@ -100,13 +125,14 @@ void StationVortices::reflect(const SectionFlow& flow, const Contour* body, cplx
 void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, const Vec3d& vel, const Contour* body,
                            double dt) {
   const Domain& d = flow.domain();
+  setBodyBox(body);
   // 0. The wall load over the interval since the last creation (before this one's flux).
   if (flow.hasBody()) {
     const auto wb = wallPotential(flow, phi, vel, &mismatch_);
     if (w_after_.size() == wb.size()) {
       std::vector<double> val(d.size(), 0.0);
       for (std::size_t k = 0; k < d.body.size(); ++k) val[d.body[k]] = (wb[k] - w_after_[k]) / dt;
-      wall_load_ = rho_ * bodyIntegral(d, val, flow.spec().ref) + friction(flow);
+      wall_load_ = rho_ * bodyIntegral(d, val, flow.spec().ref) + friction(flow, wallVorticity(flow));
       has_wall_load_ = true;
     }
   }
@@ -170,10 +196,11 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
     return bodyFrameWeight(p) * (cplx(vel(0), vel(1)) + I * vel(2) * (p - ref));
   };
   const auto f1 = flow.solveBoundary(phi, vel);
-  const auto w1 = blobVelocity(flow, f1);
+  std::array<std::vector<cplx>, 3> mode_velocity;
+  const auto w1 = blobVelocity(flow, f1, flow.hasBody() ? &mode_velocity : nullptr);
   std::vector<cplx> u1(z_.size());
   for (std::size_t j = 0; j < z_.size(); ++j) u1[j] = std::conj(w1[j]) - frame(z0[j]);
-  if (flow.hasBody()) recordVortexLoad(flow, f1, u1, vel);
+  if (flow.hasBody()) recordVortexLoad(flow, f1, u1, vel, mode_velocity);
   for (std::size_t j = 0; j < z_.size(); ++j) {
     cplx p = z0[j] + dt * u1[j];
     reflect(flow, body, z0[j], p);
@@ -215,22 +242,17 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
     for (std::size_t k = 0; k < d.body.size(); ++k) val[d.body[k]] = (w_gone[k] - w_kept[k]) / dt;
     removal_load_ = rho_ * bodyIntegral(d, val, flow.spec().ref);
   }
-  // 6. Merging away from the body (the boundary layer and the shed sheets near it stay as they are).
+  // 6. Merging away from the body (the boundary layer and the shed sheets near it stay as they are),
+  // in cells that grow with the distance (population.hpp).
   ++steps_;
   if (merge_every_ > 0 && body && steps_ % merge_every_ == 0) {
-    const double from = merge_from_ * core_;
-    const auto& q = body->points;
-    mergeSameSign(z_, g_, merge_cell_ * core_,
-                  [&](std::size_t k) {
-                    const cplx p = z_[k];
-                    for (std::size_t i = 0, j = q.size() - 1; i < q.size(); j = i++) {
-                      const cplx a(q[j].x(), q[j].y()), ab = cplx(q[i].x(), q[i].y()) - a;
-                      const double u = std::clamp(((p - a) * std::conj(ab)).real() / std::norm(ab), 0.0, 1.0);
-                      if (std::abs(p - (a + u * ab)) < from) return false;
-                    }
-                    return true;
-                  },
-                  &u_);
+    const MergeCells cells{merge_from_ * core_, merge_cell_ * core_, merge_near_cell_ * core_, merge_levels_};
+    std::vector<double> side(z_.size());
+    for (std::size_t k = 0; k < z_.size(); ++k) side[k] = mergeCellSide(distanceToContour(*body, z_[k]), cells);
+    // A centroid of a cell across a corner could fall inside the body: that cell is left as it is.
+    const MergeStats st = mergeSameSignCells(z_, g_, [&](std::size_t k) { return side[k]; }, &u_,
+                                             [&](cplx c) { return !inside(*body, c); });
+    last_merged_ = st.before - st.after, merged_away_ += last_merged_;
   }
   budget_.total = 0;
   for (double g : g_) budget_.total += g;
@@ -278,11 +300,10 @@ std::vector<double> StationVortices::wallVorticity(const SectionFlow& flow) cons
 }
 
 void StationVortices::recordVortexLoad(const SectionFlow& flow, const std::vector<cplx>& f, const std::vector<cplx>& u,
-                                       const Vec3d& vel) {
+                                       const Vec3d& vel, const std::array<std::vector<cplx>, 3>& wx) {
   const Domain& d = flow.domain();
   const cplx ref = flow.spec().ref;
-  // Vortex force: (omega x u) . grad X = Re(i omega (u + i v) dX/dz) per blob.
-  const auto wx = flow.modeVelocity(z_, field_tol_);
+  // Vortex force: (omega x u) . grad X = Re(i omega (u + i v) dX/dz) per blob (wx = grad X_k at the blobs).
   Vec3d fv = Vec3d::Zero();
   for (std::size_t j = 0; j < z_.size(); ++j)
     for (int k = 0; k < 3; ++k) fv(k) -= rho_ * g_[j] * (I * u[j] * wx[k][j]).real();
@@ -303,18 +324,17 @@ void StationVortices::recordVortexLoad(const SectionFlow& flow, const std::vecto
       fw(m) -= mu * om[k] * (fm[d.body[k + 1]].real() - fm[d.body[k]].real());
     }
   }
-  fw += friction(flow);
+  fw += friction(flow, om);
   vortex_parts_[0] = fv, vortex_parts_[1] = fw, vortex_parts_[2] = fs;
   vortex_load_ = fv + fw + fs;
   has_vortex_load_ = true;
 }
 
-Vec3d StationVortices::friction(const SectionFlow& flow) const {
+Vec3d StationVortices::friction(const SectionFlow& flow, const std::vector<double>& om) const {
   const Domain& d = flow.domain();
   const cplx ref = flow.spec().ref;
   const double mu = rho_ * nu_;
   Vec3d F = Vec3d::Zero();
-  const auto om = wallVorticity(flow);
   for (std::size_t k = 0; k + 1 < d.body.size(); ++k) {
     const cplx a = d.z[d.body[k]], b = d.z[d.body[k + 1]], m = 0.5 * (a + b);
     const double ds = std::abs(b - a);

@@ -41,6 +41,7 @@
 // along t, omega_wall from the blobs' kernels at the panel midpoints).
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <complex>
 #include <cstdint>
 #include <memory>
@@ -64,6 +65,8 @@ struct StationVortexBudget {
 
 class StationVortices final : public ExternalField {
 public:
+  static constexpr int kDefaultMergeLevels = 0;
+  static constexpr double kDefaultMergeNearCell = 0;
   StationVortices(double nu, double core, double rho, std::uint64_t seed) : nu_(nu), core_(core), rho_(rho), walk_(seed) {}
 
   bool active() const override { return !z_.empty(); }
@@ -113,6 +116,18 @@ public:
   // Population control: every `every` steps, same-sign blobs farther than `from` cores from the
   // body are merged in cells of `cell` cores (population.hpp); every <= 0 switches it off.
   void setMerging(double from, double cell, int every) { merge_from_ = from, merge_cell_ = cell, merge_every_ = every; }
+  // Cells that double with the distance from the body, up to `levels` doublings (population.hpp
+  // mergeCellSide: side cell * 2^L for distances from * 2^L .. from * 2^(L+1) cores); 0: fixed cells.
+  void setMergeLevels(int levels) { merge_levels_ = std::max(levels, 0); }
+  int mergeLevels() const { return merge_levels_; }
+  // Cells of `cores` for the blobs nearer than `from` (the wall layer); 0: the wall layer not merged.
+  void setMergeNearCell(double cores) { merge_near_cell_ = std::max(cores, 0.0); }
+  double mergeNearCell() const { return merge_near_cell_; }
+  // Blobs the merging has removed since construction (or restore), and at the last merge.
+  std::size_t mergedAway() const { return merged_away_; }
+  std::size_t lastMergedAway() const { return last_merged_; }
+  // Distance of p from the body's contour (the section at rest that step() is given).
+  static double distanceToContour(const Contour& body, cplx p);
   // The shear-free surface band, in cores below z = 0: no creation above it, blobs entering it are removed.
   void setSurfaceBand(double cores) { surface_band_ = cores; }
   // Creation passes per step: the first places the row, each further one adds the slip left to it.
@@ -147,11 +162,17 @@ public:
   std::vector<double> slip(const SectionFlow& flow, const std::vector<cplx>& f, const Vec3d& vel) const;
 
 private:
-  std::vector<cplx> blobVelocity(const SectionFlow& flow, const std::vector<cplx>& f) const;
-  Vec3d friction(const SectionFlow& flow) const;  // mu omega_wall along t, omega from the kernels
+  // The blobs' convection velocity for the boundary solution f; with `modes`, also the mode
+  // velocities grad X_k at the blobs (SectionFlow::modeVelocity), from the same treecode pass.
+  std::vector<cplx> blobVelocity(const SectionFlow& flow, const std::vector<cplx>& f,
+                                 std::array<std::vector<cplx>, 3>* modes = nullptr) const;
+  // mu omega_wall along t, omega (wallVorticity) from the kernels.
+  Vec3d friction(const SectionFlow& flow, const std::vector<double>& omega) const;
   std::vector<double> wallVorticity(const SectionFlow& flow) const;  // at the body panel midpoints
-  void recordVortexLoad(const SectionFlow& flow, const std::vector<cplx>& f, const std::vector<cplx>& u, const Vec3d& vel);
+  void recordVortexLoad(const SectionFlow& flow, const std::vector<cplx>& f, const std::vector<cplx>& u, const Vec3d& vel,
+                        const std::array<std::vector<cplx>, 3>& mode_velocity);
   void reflect(const SectionFlow& flow, const Contour* body, cplx from, cplx& to) const;
+  void setBodyBox(const Contour* body);  // body_box_ for reflect's quick rejection
 
   double nu_, core_, rho_;
   RandomWalk walk_;
@@ -168,13 +189,16 @@ private:
   bool has_vortex_load_ = false;
   double mismatch_ = 0;
   double merge_from_ = 6, merge_cell_ = 1, surface_band_ = 3;
-  int merge_every_ = 5;
+  int merge_every_ = 5, merge_levels_ = kDefaultMergeLevels;
+  double merge_near_cell_ = kDefaultMergeNearCell;
+  std::size_t merged_away_ = 0, last_merged_ = 0;
   int creation_passes_ = 1;
   double slip_rms_[2] = {0, 0};
   long steps_ = 0;
   cplx ref_ = 0;
   double reach_ = 0;  // largest distance of a wall node from ref (set by step())
   double field_tol_ = 0;
+  cplx box_lo_ = 0, box_hi_ = 0;  // the bounding box of the body given to step()
 };
 
 }  // namespace ssfsrvm::section::vortex

@@ -5,6 +5,7 @@
 // blobs, and the part of the wall load that is the removal of blobs; the potential B44 is the flow
 // without blobs (same loop, no vortices). Shared by bench_viscous_roll_parts and the validation test.
 #include <cmath>
+#include <functional>
 #include <memory>
 
 #include "solver/section/vortex/station_vortices.hpp"
@@ -23,8 +24,12 @@ struct ViscousRoll {
   vortex::StationVortexBudget budget;
 };
 
+// configure: called on the station's vortices before the run (e.g. its population control);
+// observe: after every viscous step n (0-based), with the vortices and the body.
 inline ViscousRoll viscousRoll(int panels, int per, int cycles, std::uint64_t seed, double amp, double band = 3,
-                               int smooth_every = 10, int creation_passes = 1, double bilge_radius = 0) {
+                               int smooth_every = 10, int creation_passes = 1, double bilge_radius = 0,
+                               const std::function<void(vortex::StationVortices&)>& configure = {},
+                               const std::function<void(int, const vortex::StationVortices&, const Contour&)>& observe = {}) {
   ViscousRoll out;
   for (int visc = 0; visc < 2; ++visc) {
     const double T = 2 * M_PI / (0.751 / std::sqrt(0.14 / 9.81));
@@ -45,6 +50,7 @@ inline ViscousRoll viscousRoll(int panels, int per, int cycles, std::uint64_t se
     vort->setSurfaceBand(band);
     vort->setCreationPasses(creation_passes);
     vort->setFieldTolerance(1e-6);  // the ship runs' default (flow_station.hpp: 1e-10 .. 1e-9 measured on a station's field)
+    if (configure) configure(*vort);
     const SectionFlow flow(&body, f, visc ? vort : nullptr);
     const auto motion = harmonicMotion(2, amp, w, T);
     Eigen::VectorXd eta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(flow.surfaceSize())), phi = eta;
@@ -60,6 +66,7 @@ inline ViscousRoll viscousRoll(int panels, int per, int cycles, std::uint64_t se
       const Vec3d rem_prev = vort->removalLoad();
       // Without blobs the wall load is the finite difference of phi: the potential flow's load.
       if (visc) vort->step(flow, phi, k1.v, &body, dt);
+      if (visc && observe) observe(n, *vort, body);
       if (n >= per * (cycles - 1)) {
         // The vortex-force load at t + dt with the exact kinematics there.
         const Vec3d surf = flow.surfaceRest(t + dt, eta, phi);
