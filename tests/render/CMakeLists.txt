@@ -50,6 +50,9 @@ endif()
 
 # Nothing that renders links a GL library directly (pitfall 2).
 set(ssfsrvm_render_exes $<TARGET_FILE:ssfsrvm_render_tests>)
+if(TARGET ssfsrvm)  # the command line renders off screen too (render, pmm, run's vorticity pictures)
+  list(APPEND ssfsrvm_render_exes $<TARGET_FILE:ssfsrvm>)
+endif()
 if(TARGET ssfsrvm-workbench)
   list(APPEND ssfsrvm_render_exes $<TARGET_FILE:ssfsrvm-workbench>)
 endif()
