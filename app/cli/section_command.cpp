@@ -1,6 +1,7 @@
 // `ssfsrvm section forced|decay`: the 2-D section flow (solver/section) on one section — a circle, a
 // rectangle with bilge radius, a Lewis form, or a station of a hull — in forced harmonic motion
 // (added mass and damping per mode, infinite-frequency added mass) or in a free 3-DOF decay.
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <fstream>
@@ -15,6 +16,8 @@
 #include "solver/section/forced_motion.hpp"
 #include "solver/section/mel_body.hpp"
 #include "solver/section/vortex/cylinder.hpp"
+#include "solver/section/vortex/oscillating_cylinder.hpp"
+#include "solver/section/vortex/oscillating_plate.hpp"
 
 namespace ssfsrvm::app {
 
@@ -483,6 +486,109 @@ void addSectionCommand(CLI::App& app, Runner& run) {
                    cs.re, cs.seeds, r.panels, r.dt, r.core, r.blobs_end, r.budget_residual, r.seconds);
         fmt::print("{:>6} {:>9} {:>9}\n", "T", "cd_mean", "cd_std");
         for (std::size_t i = 0; i < r.T.size(); ++i) fmt::print("{:6.2f} {:9.4f} {:9.4f}\n", r.T[i], r.cd_mean[i], r.cd_std[i]);
+      }
+      return 0;
+    };
+  });
+
+  // ---- oscillating-cylinder
+  auto* oc = sec->add_subcommand(
+      "oscillating-cylinder",
+      "In-line oscillating circular cylinder in fluid at rest (Dutsch et al. 1998) by the random vortex method: D = 1, "
+      "U = 1, V(t) = -U cos(2 pi t / T), T = KC D / U, nu = U D / Re, no free surface. In-line force on the moving body "
+      "(earth frame) from the vortex force (cd) and from the fluid impulse without the creation jumps (cd_impulse), "
+      "phase-averaged over the last cycles and the seeds; Cd(t) = F / (rho U^2 D / 2); Morison fits.");
+  static section::vortex::OscillatingCylinderSpec os;
+  static bool ojson = false;
+  oc->add_option("--re", os.re, "Reynolds number U D / nu")->capture_default_str();
+  oc->add_option("--kc", os.kc, "Keulegan-Carpenter number U T / D")->capture_default_str();
+  oc->add_option("--panels", os.panels, "Creation panels on the wall (even)")->capture_default_str();
+  oc->add_option("--steps-per-period", os.steps_per_period, "Time steps per period")->capture_default_str();
+  oc->add_option("--cycles", os.cycles, "Cycles run")->capture_default_str();
+  oc->add_option("--analysis", os.analysis, "Last cycles averaged")->capture_default_str();
+  oc->add_option("--seeds", os.seeds, "Ensemble size (seeds first-seed, first-seed + 1, ...)")->capture_default_str();
+  oc->add_option("--first-seed", os.first_seed, "First seed")->capture_default_str();
+  oc->add_option("--bins", os.bins, "Phase bins per period (must divide the steps per period)")->capture_default_str();
+  oc->add_option("--window", os.window, "Window of the impulse slope, in periods")->capture_default_str();
+  oc->add_flag("--json", ojson, "Print JSON (phase, cd, cd_impulse, Morison fits, parameters)");
+  oc->callback([&run] {
+    run = [] {
+      const section::vortex::OscillatingCylinderResult r = section::vortex::runOscillatingCylinder(os);
+      if (ojson) {
+        nlohmann::json j;
+        j["re"] = os.re, j["kc"] = os.kc, j["panels"] = os.panels, j["steps_per_period"] = os.steps_per_period;
+        j["cycles"] = os.cycles, j["analysis"] = os.analysis, j["seeds"] = os.seeds;
+        j["phase"] = r.phase, j["cd"] = r.cd, j["cd_std"] = r.cd_std, j["cd_impulse"] = r.cd_impulse, j["cd_impulse_std"] = r.cd_impulse_std;
+        j["morison_cd"] = r.morison_cd, j["morison_cm"] = r.morison_cm, j["impulse_cd"] = r.impulse_cd, j["impulse_cm"] = r.impulse_cm;
+        j["viscous_cd"] = r.viscous_cd, j["viscous_cm"] = r.viscous_cm;
+        j["nu"] = r.nu, j["dt"] = r.dt, j["core"] = r.core, j["blobs_end"] = r.blobs_end;
+        j["circulation_residual"] = r.budget_residual, j["seconds"] = r.seconds;
+        std::cout << j.dump(2) << "\n";
+      } else {
+        fmt::print("oscillating cylinder Re {} KC {}: {} seeds, {} panels, {} steps per period, core {:.4g} D, {} blobs at the end, "
+                   "circulation residual {:.2g}, {:.1f} s\n",
+                   os.re, os.kc, os.seeds, os.panels, os.steps_per_period, r.core, r.blobs_end, r.budget_residual, r.seconds);
+        fmt::print("Morison fit: vortex force Cd {:.4f} Cm {:.4f} (its viscous wall term Cd {:.4f} Cm {:.4f}); slope of I* Cd {:.4f} Cm {:.4f}\n",
+                   r.morison_cd, r.morison_cm, r.viscous_cd, r.viscous_cm, r.impulse_cd, r.impulse_cm);
+        fmt::print("{:>7} {:>9} {:>9} {:>10} {:>9}\n", "t/T", "cd", "cd_std", "cd_impulse", "std");
+        for (std::size_t i = 0; i < r.phase.size(); ++i)
+          fmt::print("{:7.4f} {:9.4f} {:9.4f} {:10.4f} {:9.4f}\n", r.phase[i], r.cd[i], r.cd_std[i], r.cd_impulse[i], r.cd_impulse_std[i]);
+      }
+      return 0;
+    };
+  });
+
+  // ---- plate
+  auto* pc = sec->add_subcommand(
+      "plate",
+      "Flat plate (a bilge keel alone) oscillating normal to itself in fluid at rest by the random vortex method, over a "
+      "list of KC at one beta = c^2 / (nu T): Morison Cd and Ca per KC and the log-log slope of Cd over KC.");
+  static section::vortex::PlateSpec ps;
+  static std::vector<double> kc_list{1, 2, 4, 8, 16, 20};
+  static int steps_per_kc = 10, min_steps = 60;
+  static bool pjson = false;
+  ps.panels = 32;
+  pc->add_option("--kc-list", kc_list, "KC values")->capture_default_str();
+  pc->add_option("--beta", ps.beta, "Frequency parameter c^2 / (nu T)")->capture_default_str();
+  pc->add_option("--panels", ps.panels, "Creation panels (even)")->capture_default_str();
+  pc->add_option("--cycles", ps.cycles, "Cycles run")->capture_default_str();
+  pc->add_option("--analysis", ps.analysis, "Last cycles fitted")->capture_default_str();
+  pc->add_option("--seeds", ps.seeds, "Ensemble size")->capture_default_str();
+  pc->add_option("--first-seed", ps.first_seed, "First seed")->capture_default_str();
+  pc->add_option("--min-steps", min_steps, "Steps per period at least")->capture_default_str();
+  pc->add_option("--steps-per-kc", steps_per_kc, "Steps per period per unit KC (the plate moves chord / this per step)")
+      ->capture_default_str();
+  pc->add_flag("--json", pjson, "Print JSON (kc, cd, cd_std, ca, slope, parameters)");
+  pc->callback([&run] {
+    run = [] {
+      if (kc_list.empty()) throw InputError("--kc-list", "needs at least one KC");
+      if (ps.panels < 8 || ps.panels % 2) throw InputError("--panels", fmt::format("must be even and at least 8, got {}", ps.panels));
+      if (min_steps < 8) throw InputError("--min-steps", fmt::format("must be at least 8, got {}", min_steps));
+      if (steps_per_kc < 0) throw InputError("--steps-per-kc", fmt::format("must be >= 0, got {}", steps_per_kc));
+      std::vector<double> cd, sd, ca, secs;
+      double sx = 0, sy = 0, sxx = 0, sxy = 0;
+      for (double kc : kc_list) {
+        section::vortex::PlateSpec p = ps;
+        p.kc = kc;
+        p.steps_per_period = std::max(min_steps, static_cast<int>(std::lround(steps_per_kc * kc)));
+        const section::vortex::PlateResult r = section::vortex::runOscillatingPlate(p);
+        cd.push_back(r.cd_mean), sd.push_back(r.cd_std), ca.push_back(r.ca_mean), secs.push_back(r.seconds);
+        const double x = std::log(kc), y = std::log(r.cd_mean);
+        sx += x, sy += y, sxx += x * x, sxy += x * y;
+      }
+      const double n = static_cast<double>(kc_list.size());
+      const double slope = kc_list.size() > 1 ? (n * sxy - sx * sy) / (n * sxx - sx * sx) : 0.0;
+      if (pjson) {
+        nlohmann::json j;
+        j["kc"] = kc_list, j["cd"] = cd, j["cd_std"] = sd, j["ca"] = ca, j["seconds"] = secs, j["slope"] = slope;
+        j["beta"] = ps.beta, j["panels"] = ps.panels, j["seeds"] = ps.seeds, j["cycles"] = ps.cycles, j["analysis"] = ps.analysis;
+        std::cout << j.dump(2) << "\n";
+      } else {
+        fmt::print("plate, beta {}, {} panels, {} seeds, {} cycles ({} fitted)\n", ps.beta, ps.panels, ps.seeds, ps.cycles, ps.analysis);
+        fmt::print("{:>6} {:>9} {:>9} {:>9} {:>8}\n", "KC", "Cd", "Cd_std", "Ca", "s");
+        for (std::size_t i = 0; i < kc_list.size(); ++i)
+          fmt::print("{:6.3g} {:9.4f} {:9.4f} {:9.4f} {:8.1f}\n", kc_list[i], cd[i], sd[i], ca[i], secs[i]);
+        fmt::print("log-log slope of Cd over KC: {:.4f} (Keulegan-Carpenter: -1/3)\n", slope);
       }
       return 0;
     };

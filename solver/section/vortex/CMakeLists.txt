@@ -4,6 +4,7 @@ target_sources(ssfsrvm_solver PRIVATE
   mapped_rvm.cpp
   cylinder.cpp
   oscillating_plate.cpp
+  oscillating_cylinder.cpp
   station_vortices.cpp
   station_field.cpp
   population.cpp

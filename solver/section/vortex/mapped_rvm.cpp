@@ -250,19 +250,24 @@ void MappedRvm::recordVortexForce(const std::vector<cplx>& w, cplx) {
     fy -= (iw * dfX(ey, zeta_[j]) / dz).real();
   }
   // Viscous term -nu oint omega t . (grad X - e) ds: t ds = dz, t . grad X ds = Re(f_X' dzeta) (finite
-  // at the tips); the wall vorticity from the blobs' kernels at the panel midpoints.
+  // at the tips); the wall vorticity from the blobs' kernels at the panel midpoints, each blob with
+  // its mirror image across the wall (zeta -> R^2 / conj(zeta)) of the SAME sign: the even extension
+  // of the vorticity, without which a kernel sum at a wall sees only the half of each core inside
+  // the fluid and tends to half the wall vorticity as the core goes to zero. (The images of opposite
+  // sign of the velocity field cancel the blobs' kernels at the wall instead: that field has no
+  // vorticity at the wall, its shear sits in the blob layer.)
   double vx = 0, vy = 0;
   if (s_.nu > 0) {
     const int N = s_.panels;
     const double dth = 2 * kPi / N;
-    std::vector<cplx> zb(zeta_.size());
-    for (std::size_t j = 0; j < zeta_.size(); ++j) zb[j] = map(zeta_[j]);
+    std::vector<cplx> zb(2 * zeta_.size());
+    for (std::size_t j = 0; j < zeta_.size(); ++j) zb[2 * j] = map(zeta_[j]), zb[2 * j + 1] = map(R_ * R_ / std::conj(zeta_[j]));
     for (int k = 0; k < N; ++k) {
       const cplx m = mid_[static_cast<std::size_t>(k)], zm = map(m);
       const cplx dzeta = I * m * dth, dzw = dmap(m) * dzeta;
       double om = 0;
       for (std::size_t j = 0; j < zb.size(); ++j)
-        om += gamma_[j] * std::exp(-std::norm(zm - zb[j]) / (core_ * core_)) / (kPi * core_ * core_);
+        om += gamma_[j / 2] * std::exp(-std::norm(zm - zb[j]) / (core_ * core_)) / (kPi * core_ * core_);
       vx -= s_.nu * om * ((dfX(ex, m) * dzeta).real() - (dzw * std::conj(ex)).real());
       vy -= s_.nu * om * ((dfX(ey, m) * dzeta).real() - (dzw * std::conj(ey)).real());
     }

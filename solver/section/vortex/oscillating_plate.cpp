@@ -36,18 +36,23 @@ PlateResult runOscillatingPlate(const PlateSpec& p) {
     auto vel = [&](double t) { return v0 * std::sin(omega * t); };
     auto acc = [&](double t) { return v0 * omega * std::cos(omega * t); };
     const int steps = p.cycles * spp;
-    std::vector<double> iy{m.impulse().imag()};
+    std::vector<double> iy{m.impulse().imag()}, istar{m.impulse().imag()};
+    double jumps = 0;
     for (int n = 0; n < steps; ++n) {
       m.step({0, vel(n * s.dt)}, {0, vel((n + 1) * s.dt)});
+      jumps += m.creationImpulse().imag();
       iy.push_back(m.impulse().imag());
+      istar.push_back(m.impulse().imag() - jumps);
     }
     // Force at step midpoints (central in time), over the analysed cycles.
     Eigen::MatrixXd A(p.analysis * spp, 2);
-    Eigen::VectorXd b(p.analysis * spp);
+    Eigen::VectorXd b(p.analysis * spp), bfull(p.analysis * spp);
     int row = 0;
     for (int n = (p.cycles - p.analysis) * spp; n < steps; ++n, ++row) {
       const double t = (n + 0.5) * s.dt;
-      const double f = -rho * (iy[static_cast<std::size_t>(n + 1)] - iy[static_cast<std::size_t>(n)]) / s.dt - ma * acc(t);
+      const auto nn = static_cast<std::size_t>(n);
+      const double f = -rho * (istar[nn + 1] - istar[nn]) / s.dt - ma * acc(t);
+      bfull(row) = -rho * (iy[nn + 1] - iy[nn]) / s.dt - ma * acc(t);
       const double v = vel(t);
       A(row, 0) = -0.5 * rho * p.chord * std::abs(v) * v;
       A(row, 1) = -ma * acc(t);
@@ -56,6 +61,8 @@ PlateResult runOscillatingPlate(const PlateSpec& p) {
     const Eigen::Vector2d c = A.colPivHouseholderQr().solve(b);
     r.cd.push_back(c(0));
     ca += c(1) / p.seeds;
+    const Eigen::Vector2d cf = A.colPivHouseholderQr().solve(bfull);
+    r.cd_full_impulse += cf(0) / p.seeds, r.ca_full_impulse += cf(1) / p.seeds;
     r.blobs_end += m.size() / static_cast<std::size_t>(p.seeds);
   }
   for (double c : r.cd) r.cd_mean += c / p.seeds;

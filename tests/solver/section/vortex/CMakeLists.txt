@@ -2,12 +2,12 @@
 # published data in a second executable labelled validation.
 ssfsrvm_add_gtest(test_solver_section_vortex
   SOURCES test_random_walk.cpp test_mapped_rvm.cpp test_station_vortices.cpp test_population.cpp test_forced_viscous.cpp
-    test_open_water_wall_relation.cpp test_open_water_vortex_force.cpp
+    test_open_water_wall_relation.cpp test_open_water_vortex_force.cpp test_oscillating_cylinder.cpp
   LIBS ssfsrvm_solver)
 target_include_directories(test_solver_section_vortex PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 
 ssfsrvm_add_gtest(test_solver_section_vortex_validation
-  SOURCES test_vortex_validation.cpp
+  SOURCES test_vortex_validation.cpp test_oscillating_cylinder_validation.cpp
   LIBS ssfsrvm_solver
   LABELS validation)
 target_include_directories(test_solver_section_vortex_validation PRIVATE ${CMAKE_SOURCE_DIR}/tests)
@@ -25,3 +25,12 @@ target_link_libraries(bench_viscous_roll_parts PRIVATE ssfsrvm_solver ssfsrvm_wa
 # `--target bench_open_water_wall_relation`, solver/section/README.md).
 add_executable(bench_open_water_wall_relation EXCLUDE_FROM_ALL bench_open_water_wall_relation.cpp)
 target_link_libraries(bench_open_water_wall_relation PRIVATE ssfsrvm_solver ssfsrvm_warnings)
+
+# The in-line oscillating cylinder against Dutsch et al. (1998) fig. 10 (not a test;
+# `--target bench_oscillating_cylinder`).
+add_executable(bench_oscillating_cylinder EXCLUDE_FROM_ALL bench_oscillating_cylinder.cpp)
+target_link_libraries(bench_oscillating_cylinder PRIVATE ssfsrvm_solver ssfsrvm_warnings)
+
+# The plate's Cd over KC (not a test; `--target bench_oscillating_plate`).
+add_executable(bench_oscillating_plate EXCLUDE_FROM_ALL bench_oscillating_plate.cpp)
+target_link_libraries(bench_oscillating_plate PRIVATE ssfsrvm_solver ssfsrvm_warnings)

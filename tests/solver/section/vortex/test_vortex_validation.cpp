@@ -4,6 +4,8 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "solver/section/vortex/blob_cloud.hpp"
 #include "solver/section/vortex/cylinder.hpp"
@@ -50,43 +52,81 @@ Curve readCurve(const std::filesystem::path& p) {
   while (in >> a >> b) c.x.push_back(a), c.y.push_back(b);
   return c;
 }
-}  // namespace
 
-// Impulsively started cylinder, Re 550 (on the diameter), against Koumoutsakos & Leonard (1995) as
-// digitised from cuIBM (../shared/data/experiments/cylinder_impulsive_KL95/KL95_Re550_Cd_vs_T_cuIBM.txt).
-// Parameters from the convergence study in solver/section/README.md, not fitted: 256 panels,
-// dt = 0.04 R/U, core = panel length, 3 seeds, Cd from the impulse slope over 1 T.
-// Tolerances: what this resolution attains, NOT the 10% pointwise. With 4 seeds to T = 6.5
-// (README) Cd is within 2% of the data for T <= 1.5, then 17-18% low around the data's maximum at
-// T = 2.5-3.5 (1.03-1.07 against 1.25-1.29), and 6-15% high at T = 4.5-5.5. The N = 128 -> 256 study
-// shows early T still converging with N. Here: every grid point T = 1, 1.5, ..., 4 within 25%, and
-// the mean over 1 <= T <= 4 within 15% of the data's mean.
-TEST(VortexValidation, ImpulsiveCylinderRe550AgainstKL95) {
-  SSFSRVM_REQUIRE_DATA(file, "experiments/cylinder_impulsive_KL95/KL95_Re550_Cd_vs_T_cuIBM.txt");
+// The drag maximum after the minimum (the "secondary drag rise" of KL95: at Re 550 and 1000 the one
+// hump near T = 3, at Re 3000 the second rise to the peak near T = 3.7 after the plateau at T 2.6-2.9):
+// its T, from the largest value over 1.5 <= T <= 5 and a parabola through it and its neighbours.
+double peakTime(const std::vector<double>& T, const std::vector<double>& cd) {
+  std::size_t best = 0;
+  bool found = false;
+  for (std::size_t i = 1; i + 1 < T.size(); ++i)
+    if (T[i] >= 1.5 - 1e-9 && T[i] <= 5 + 1e-9 && (!found || cd[i] > cd[best])) best = i, found = true;
+  if (!found) return 0;
+  const double a = cd[best - 1], b = cd[best], c = cd[best + 1], h = T[best + 1] - T[best];
+  const double den = a - 2 * b + c;
+  return den < 0 ? T[best] + 0.5 * h * (a - c) / den : T[best];
+}
+
+struct Kl95Case {
+  double re;
+  const char* file;
+  int seeds;
+  double t_end, t_last;      // run end; last compared grid point (both in T)
+  double point_tol, mean_tol, peak_tol;  // relative; relative; absolute in T
+};
+
+// One ensemble against one digitised KL95 curve: every half-T grid point 1 <= T <= t_last within
+// point_tol, the mean over them within mean_tol, and the T of the drag maximum within peak_tol.
+void checkAgainstKl95(const Kl95Case& k) {
+  SSFSRVM_REQUIRE_DATA(file, std::string("experiments/cylinder_impulsive_KL95/") + k.file);
   const Curve data = readCurve(file);
   ASSERT_GT(data.x.size(), 10u);
   CylinderSpec c;
-  c.re = 550;
-  c.t_end = 4.6;  // the last grid point T = 4 needs 4 + 0.52 (half window, whole steps)
-  c.seeds = 3;
+  c.re = k.re;
+  c.t_end = k.t_end;
+  c.seeds = k.seeds;
   c.panels = 256;
   c.dt = 0.04;
   c.window = 1.0;
-  c.t_step = 0.5;
+  c.t_step = 0.25;
   const CylinderResult r = runImpulsiveCylinder(c);
   double sim = 0, ref = 0;
   int n = 0;
   for (std::size_t i = 0; i < r.T.size(); ++i) {
-    if (r.T[i] < 1 - 1e-9 || r.T[i] > 4 + 1e-9) continue;
+    const double half_steps = 2 * r.T[i];
+    if (r.T[i] < 1 - 1e-9 || r.T[i] > k.t_last + 1e-9 || std::abs(half_steps - std::round(half_steps)) > 1e-9) continue;
     const double d = data.at(r.T[i]);
-    fmt::print("T {:.2f}: Cd {:.3f} +- {:.3f} (seed std), KL95 {:.3f} ({:+.1f}%)\n", r.T[i], r.cd_mean[i], r.cd_std[i], d,
+    fmt::print("Re {}: T {:.2f}: Cd {:.3f} +- {:.3f} (seed std), KL95 {:.3f} ({:+.1f}%)\n", k.re, r.T[i], r.cd_mean[i], r.cd_std[i], d,
                100 * (r.cd_mean[i] / d - 1));
-    EXPECT_NEAR(r.cd_mean[i], d, 0.25 * d) << "T " << r.T[i];
+    EXPECT_NEAR(r.cd_mean[i], d, k.point_tol * d) << "Re " << k.re << " T " << r.T[i];
     sim += r.cd_mean[i], ref += d, ++n;
   }
   ASSERT_GT(n, 5);
-  fmt::print("mean Cd over 1..4: {:.3f}, KL95 {:.3f} ({:+.1f}%); {} blobs, residual {:.2g}, {:.0f} s\n", sim / n, ref / n,
-             100 * (sim / ref - 1), r.blobs_end, r.budget_residual, r.seconds);
-  EXPECT_NEAR(sim / n, ref / n, 0.15 * ref / n);
+  // The data's maximum over the same range, from its own points.
+  double data_peak = 0, data_max = -1;
+  for (std::size_t i = 0; i < data.x.size(); ++i)
+    if (data.x[i] >= 1.5 && data.x[i] <= 5 && data.y[i] > data_max) data_max = data.y[i], data_peak = data.x[i];
+  const double sim_peak = peakTime(r.T, r.cd_mean);
+  fmt::print("Re {}: mean Cd over 1..{}: {:.3f}, KL95 {:.3f} ({:+.1f}%); drag maximum at T {:.2f}, KL95 {:.2f} ({:+.2f}); {} blobs, "
+             "residual {:.2g}, {:.0f} s\n",
+             k.re, k.t_last, sim / n, ref / n, 100 * (sim / ref - 1), sim_peak, data_peak, sim_peak - data_peak, r.blobs_end,
+             r.budget_residual, r.seconds);
+  EXPECT_NEAR(sim / n, ref / n, k.mean_tol * ref / n);
+  EXPECT_NEAR(sim_peak, data_peak, k.peak_tol);
   EXPECT_LT(r.budget_residual, 1e-10);
+}
+}  // namespace
+
+// Impulsively started cylinder against Koumoutsakos & Leonard (1995) as digitised in
+// ../shared/data/experiments/cylinder_impulsive_KL95/ (Re 550 and 3000 from cuIBM, Re 1000 from
+// Basilisk; SOURCES.md). Parameters from the convergence study in solver/section/README.md, not
+// fitted: 256 panels, dt = 0.04 R/U, core = panel length, Cd from the impulse slope over 1 T.
+// Tolerances: what this resolution attains, NOT the 10% pointwise (and, where stated, not
+// its 0.3 in T for the drag maximum): guards at the measured values.
+// Re 550, 3 seeds: with 4 seeds to T = 6.5 (README) Cd is within 2% of the data for T <= 1.5, then
+// 17-18% low around the data's maximum at T = 2.5-3.5 (1.03-1.07 against 1.25-1.29), and 6-15% high
+// at T = 4.5-5.5. The N = 128 -> 256 study shows early T still converging with N. Here: every grid
+// point T = 1, 1.5, ..., 4 within 25%, and the mean over 1 <= T <= 4 within 15% of the data's mean.
+TEST(VortexValidation, ImpulsiveCylinderRe550AgainstKL95) {
+  checkAgainstKl95({550, "KL95_Re550_Cd_vs_T_cuIBM.txt", 3, 4.6, 4, 0.25, 0.15, 0.3});
 }
