@@ -160,6 +160,8 @@ public:
       if (time_ > section_time_) {
         rate_from_ = body_, rate_dt_ = time_ - section_time_, section_time_ = time_;
         flow_->setBodyStreamFunction({});
+        flow_->setBodyStreamFunctionRate({});
+        prev_z_.clear(), prev_vn_.clear();
       }
       return;
     }
@@ -255,7 +257,43 @@ public:
       const double mid = 0.5 * (psi[d.body.front()] + psi[d.body.back()]);
       for (int b : d.body) psi[b] -= mid;
     }
+    // Its rate: d V_n / dt at each new node against the previous contour's V_n at the nearest point of
+    // its node polyline (the same point in space to the order of the motion), a backward difference,
+    // then integrated like psi_def with opposite end values. Only while the contour keeps deforming:
+    // at an onset or a stop the rate is a jump, left out as the rate of V_n itself is.
+    std::vector<double> rate;
+    std::vector<cplx> node_z;
+    std::vector<double> node_vn;
+    if (!psi.empty()) {
+      const Domain& d = flow_->domain();
+      for (std::size_t k = 0; k < d.body.size(); ++k) {
+        node_z.push_back(d.z[d.body[k]]);
+        node_vn.push_back(signedDistance(*rate_from_, node_z.back()) / rate_dt_);
+      }
+      if (spec_.deformation_rate && prev_z_.size() >= 2) {
+        rate.assign(d.size(), 0.0);
+        double acc = 0, aprev = 0;
+        for (std::size_t k = 0; k < node_z.size(); ++k) {
+          double best = 1e300, vn_before = 0;
+          for (std::size_t j = 0; j + 1 < prev_z_.size(); ++j) {
+            const cplx ab = prev_z_[j + 1] - prev_z_[j];
+            const double l2 = std::norm(ab);
+            const double u = l2 > 0 ? std::clamp(((node_z[k] - prev_z_[j]) * std::conj(ab)).real() / l2, 0.0, 1.0) : 0.0;
+            const double dist = std::abs(node_z[k] - (prev_z_[j] + u * ab));
+            if (dist < best) best = dist, vn_before = prev_vn_[j] + u * (prev_vn_[j + 1] - prev_vn_[j]);
+          }
+          const double an = (node_vn[k] - vn_before) / rate_dt_;
+          if (k > 0) acc += 0.5 * (an + aprev) * std::abs(node_z[k] - node_z[k - 1]);
+          rate[d.body[k]] = acc;
+          aprev = an;
+        }
+        const double mid = 0.5 * (rate[d.body.front()] + rate[d.body.back()]);
+        for (int b : d.body) rate[b] -= mid;
+      }
+    }
+    prev_z_ = std::move(node_z), prev_vn_ = std::move(node_vn);
     flow_->setBodyStreamFunction(std::move(psi));
+    flow_->setBodyStreamFunctionRate(std::move(rate));
   }
 
   SectionLoads loads(double t, const Kinematics& k) override {
@@ -359,6 +397,11 @@ public:
     w.matrix(last_acc_);
     w.boolean(dt_checked_);
     w.doubles(flow_->bodyStreamFunction());
+    w.doubles(flow_->bodyStreamFunctionRate());
+    std::vector<double> zs;
+    for (cplx z : prev_z_) zs.push_back(z.real()), zs.push_back(z.imag());
+    w.doubles(zs);
+    w.doubles(prev_vn_);
   }
 
   void restore(CheckpointReader& r) override {
@@ -390,12 +433,18 @@ public:
     r.matrix(viscous_);
     r.matrix(last_acc_);
     dt_checked_ = r.boolean();
-    std::vector<double> psi = r.doubles();
+    std::vector<double> psi = r.doubles(), psi_rate = r.doubles();
+    const std::vector<double> zs = r.doubles();
+    prev_vn_ = r.doubles();
+    if (zs.size() != 2 * prev_vn_.size()) r.fail("previous body nodes and normal velocities of different lengths");
+    prev_z_.clear();
+    for (std::size_t k = 0; k + 1 < zs.size(); k += 2) prev_z_.emplace_back(zs[k], zs[k + 1]);
     // The flow is a function of the body and the spec: rebuilt, it is the same to the last bit.
     rebuild(body_ ? &*body_ : nullptr);
     if (static_cast<std::size_t>(eta_.size()) != flow_->surfaceSize() || phi_.size() != eta_.size())
       r.fail(fmt::format("a free surface of {} nodes where the rebuilt station has {}", eta_.size(), flow_->surfaceSize()));
     flow_->setBodyStreamFunction(std::move(psi));
+    flow_->setBodyStreamFunctionRate(std::move(psi_rate));
   }
 
 private:
@@ -409,6 +458,8 @@ private:
   std::vector<Contour> loops_;
   std::optional<Contour> body_, rate_from_;
   double rate_dt_ = 0, section_time_ = 0, time_ = 0;
+  std::vector<cplx> prev_z_;    // the last deforming body's nodes ...
+  std::vector<double> prev_vn_;  // ... and their normal velocities, for d V_n / dt
   VectorXd eta_, phi_;
   Eigen::Vector3d x_ = Eigen::Vector3d::Zero();
   long steps_ = 0;

@@ -14,9 +14,10 @@
 // traversal, so d psi / ds is the flux into the fluid), with its constant chosen so
 // that the end values are opposite (the net flux of a growing section leaves equally to both
 // sides). A section that appears or vanishes has no rate (the step it happens in is a jump). The
-// rate of change of that deformation velocity is not put into the acceleration potential (phi_t's
-// body condition): the pressure of a steadily deforming section is right, the transient of its
-// onset is not.
+// rate of change of that deformation velocity goes into the acceleration potential (phi_t's body
+// condition, StationSpec::deformation_rate): d V_n / dt against the previous contour's V_n at the
+// nearest point, a backward difference, integrated as psi_def is; at an onset or a stop of the
+// deformation (a jump) it is left out.
 // Inviscid mode: rest = rho oint (phi_t0 + |u|^2 / 2) N ds + hydrostatics (StationSpec::quadratic_pressure).
 // Viscous mode (StationSpec::viscous): the blobs of vortex/station_vortices; rest carries the
 // vortex-force load (the surface's pressure term + the blobs' vortex force with the mode potentials
@@ -48,6 +49,9 @@ struct StationSpec {
   // body_quadratic; squat at speed). The viscous station never adds it: its vortex-force load carries
   // the quadratic pressure through the boundary-layer vorticity (solver/section/README.md, "Squat").
   bool quadratic_pressure = true;
+  // The deforming contour's normal acceleration in phi_t's body condition (SectionFlow::
+  // setBodyStreamFunctionRate): the pressure of a section whose growth rate changes.
+  bool deformation_rate = true;
 };
 
 std::unique_ptr<StationModel> makeFlowStation(const StationSpec& spec);

@@ -112,9 +112,12 @@ SectionFlow::Evaluation SectionFlow::evaluate(double t, const Eigen::VectorXd& e
     ev.dphi(ii) = -spec_.g * eta(ii) - nu_[i] * phi(ii) - pa / spec_.rho;
   }
   if (body_) {
-    // phi_t0: phi_t on the surface from the dynamic condition, no body acceleration (psi_t = 0).
+    // phi_t0: phi_t on the surface from the dynamic condition, no rigid body acceleration (its psi_t
+    // is the added-mass part); the deforming contour's psi_t when set.
     std::vector<double> pk(n, 0.0), sk(n, 0.0);
     for (std::size_t i = 0; i < m; ++i) pk[surf_[i]] = ev.dphi(static_cast<Eigen::Index>(i));
+    if (body_psi_rate_.size() == n)
+      for (int b : d.body) sk[b] = body_psi_rate_[b];
     std::vector<cplx> fx;
     if (field_ && field_->active()) {
       // The field's own rate: phi_t = phi_t,p + d phi_ext / dt, with the boundary data of phi_t,p

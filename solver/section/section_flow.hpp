@@ -90,11 +90,16 @@ public:
   // rigid one in the body condition: the normal velocity of a contour that deforms (forward speed).
   void setBodyStreamFunction(std::vector<double> psi) { body_psi_ = std::move(psi); }
   const std::vector<double>& bodyStreamFunction() const { return body_psi_; }
+  // Its rate d psi / dt on the body nodes (empty: none): the deforming contour's normal acceleration,
+  // the body condition of phi_t (d phi_t / dn = d V_n / dt), so that evaluate()'s rest has the
+  // pressure of a section whose growth rate changes (a hull passing at speed: U^2 S'').
+  void setBodyStreamFunctionRate(std::vector<double> psi_t) { body_psi_rate_ = std::move(psi_t); }
+  const std::vector<double>& bodyStreamFunctionRate() const { return body_psi_rate_; }
   // The external field the flow was built with (nullptr: none).
   const ExternalField* field() const { return field_.get(); }
 
 private:
-  std::vector<double> body_psi_;
+  std::vector<double> body_psi_, body_psi_rate_;
   FlowSpec spec_;
   std::optional<Contour> body_;
   std::shared_ptr<const ExternalField> field_;

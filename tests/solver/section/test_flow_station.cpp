@@ -427,3 +427,54 @@ TEST(FlowStation, InviscidStationCarriesTheQuadraticPressure) {
     EXPECT_NEAR(rest[1](j) - rest[0](j), q(j), 1e-9 * 1000) << j;
   }
 }
+
+// The deforming contour's normal acceleration in phi_t's body condition (StationSpec::
+// deformation_rate). A half-immersed circle growing with R(t) = 1 + a t^2 / 2 (a = 0.1 m/s^2) has
+// d V_n / dt = a on its wetted half. The loads with and without the rate differ by rho oint chi N ds,
+// chi harmonic with d chi / dn = a on the body and chi = 0 on the calm surface (the surface state is
+// the same in both runs: the rate does not feed back). By chi odd in z, the whole circle with
+// d chi / dr = -a sign(z): chi(R, theta) = sum over odd n of 4 a R / (pi n^2) sin(n theta), whose
+// heave load on the wetted half is 2 rho a R^2 (up: the expansion's acceleration pushes back).
+// Measured: +0.24 % at most over 0.3-0.6 s (d V_n / dt at a fixed fraction of the girth instead of a
+// fixed point read +3.5 %: the girth's growth). Tolerance 1 %; sway and roll zero.
+TEST(FlowStation, GrowthRateChangeLoadsTheSectionAsTheSourceAccelerationPotential) {
+  FlowSpec f;
+  f.domain.depth = 20.0;
+  f.domain.half_length = 40;
+  f.domain.body_panels = 80;
+  f.domain.fs_dx = 0.25;
+  f.domain.fs_dx_near = 0.05;
+  f.domain.fs_growth = 1.1;
+  f.domain.closure_dx_max = 1.0;
+  f.beach = {10, 2.0};
+  const double a = 0.1, rho = 1000, dt = 0.02;
+  std::unique_ptr<StationModel> st[2];
+  for (int on = 0; on < 2; ++on) {
+    StationSpec s;
+    s.flow = f;
+    s.dt = dt;
+    s.quadratic_pressure = false;
+    s.deformation_rate = on == 1;
+    st[on] = makeFlowStation(s);
+  }
+  Kinematics rest;
+  double worst = 0;
+  for (int n = 0; n <= 30; ++n) {
+    const double t = n * dt, R = 1 + 0.5 * a * t * t;
+    Vec3d l[2];
+    for (int on = 0; on < 2; ++on) {
+      st[on]->setSection({circleSection(R, 0.0, 512)}, 0);
+      l[on] = st[on]->loads(t, rest).rest;
+      st[on]->advance(t, dt, StepMotion{rest, rest, dt});
+    }
+    if (t < 0.3 - 1e-9) continue;
+    const Vec3d d = l[1] - l[0];
+    const double exact = 2 * rho * a * R * R;
+    if (n % 5 == 0) fmt::print("growing circle t {:.2f} s: rate load ({:+.4f}, {:+.3f}, {:+.4f}) N/m, 2 rho a R^2 {:.3f}\n", t, d(0), d(1), d(2), exact);
+    worst = std::max(worst, std::abs(d(1) / exact - 1));
+    EXPECT_NEAR(d(0), 0, 1e-3 * exact);
+    EXPECT_NEAR(d(2), 0, 1e-3 * exact);
+  }
+  fmt::print("largest relative error of the rate load over 0.3-0.6 s: {:.4f}\n", worst);
+  EXPECT_LT(worst, 0.01);
+}
