@@ -1,6 +1,7 @@
 // `ssfsrvm section forced|decay`: the 2-D section flow (solver/section) on one section — a circle, a
 // rectangle with bilge radius, a Lewis form, or a station of a hull — in forced harmonic motion
 // (added mass and damping per mode, infinite-frequency added mass) or in a free 3-DOF decay.
+// `section cylinder|oscillating-cylinder|plate`: the open-water random vortex method cases (issue 4).
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>

@@ -1,6 +1,7 @@
 // Validation of the random vortex method against exact solutions and published data.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <fstream>
@@ -76,7 +77,8 @@ struct Kl95Case {
 };
 
 // One ensemble against one digitised KL95 curve: every half-T grid point 1 <= T <= t_last within
-// point_tol, the mean over them within mean_tol, and the T of the drag maximum within peak_tol.
+// point_tol, the mean over them within mean_tol, and the T of the drag maximum within peak_tol
+// (when peak_tol > 0).
 void checkAgainstKl95(const Kl95Case& k) {
   SSFSRVM_REQUIRE_DATA(file, std::string("experiments/cylinder_impulsive_KL95/") + k.file);
   const Curve data = readCurve(file);
@@ -112,7 +114,9 @@ void checkAgainstKl95(const Kl95Case& k) {
              k.re, k.t_last, sim / n, ref / n, 100 * (sim / ref - 1), sim_peak, data_peak, sim_peak - data_peak, r.blobs_end,
              r.budget_residual, r.seconds);
   EXPECT_NEAR(sim / n, ref / n, k.mean_tol * ref / n);
-  EXPECT_NEAR(sim_peak, data_peak, k.peak_tol);
+  if (k.peak_tol > 0) {  // 0: printed only (not measured, see the case)
+    EXPECT_NEAR(sim_peak, data_peak, k.peak_tol);
+  }
   EXPECT_LT(r.budget_residual, 1e-10);
 }
 }  // namespace
@@ -128,5 +132,41 @@ void checkAgainstKl95(const Kl95Case& k) {
 // at T = 4.5-5.5. The N = 128 -> 256 study shows early T still converging with N. Here: every grid
 // point T = 1, 1.5, ..., 4 within 25%, and the mean over 1 <= T <= 4 within 15% of the data's mean.
 TEST(VortexValidation, ImpulsiveCylinderRe550AgainstKL95) {
-  checkAgainstKl95({550, "KL95_Re550_Cd_vs_T_cuIBM.txt", 3, 4.6, 4, 0.25, 0.15, 0.3});
+  checkAgainstKl95({550, "KL95_Re550_Cd_vs_T_cuIBM.txt", 3, 4.6, 4, 0.25, 0.15, 0});
+}
+
+// A flat plate oscillating normal to itself (a bilge keel alone) over KC 1-20 at beta = 2e4: the
+// Morison Cd against the Keulegan-Carpenter trend Cd ~ KC^(-1/3) (issue 4: log-log slope within
+// 0.1). 32 panels, 3 cycles with the last 2 fitted, steps per period max(60, 10 KC) (the plate moves
+// chord / 10 per step), seeds 1-3; the load is the impulse without the creation jumps
+// (oscillating_plate.hpp). Measured (3 seeds; seed std): KC 1 7.37 +- 1.15, 2 8.21 +- 0.28,
+// 4 6.14 +- 1.08, 8 3.72 +- 0.24, 16 3.77 +- 0.34, 20 3.03 +- 0.77;
+// slope -0.328 (single seeds -0.30, -0.40, -0.29). Cost: about 1700 s wall at a load of 30 on the
+// shared 2-core machine (KC 16 and 20 most of it), more than the few minutes asked.
+// NOT converged in the panels: seed 1 at 64 panels gave 10.41, 10.03, 6.32, 4.08, 2.52 at KC 1-16
+// (slope -0.54; 32 panels, seed 1, the same KC: -0.29), so the slope within 0.1 of -1/3 here is a
+// property of this resolution, not the issue's check met: a guard at the measured value.
+TEST(VortexValidation, PlateKcTrendGuardAt32Panels) {
+  const std::vector<double> kcs{1, 2, 4, 8, 16, 20};
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (double kc : kcs) {
+    PlateSpec p;
+    p.kc = kc;
+    p.beta = 2e4;
+    p.panels = 32;
+    p.cycles = 3;
+    p.analysis = 2;
+    p.seeds = 3;
+    p.steps_per_period = std::max(60, static_cast<int>(std::lround(10 * kc)));
+    const PlateResult r = runOscillatingPlate(p);
+    fmt::print("plate KC {}: Cd {:.3f} +- {:.3f} (seed std), Ca {:.3f}; full impulse Cd {:.3f}; {:.0f} s\n", kc, r.cd_mean, r.cd_std,
+               r.ca_mean, r.cd_full_impulse, r.seconds);
+    ASSERT_GT(r.cd_mean, 0) << "KC " << kc;
+    const double x = std::log(kc), y = std::log(r.cd_mean);
+    sx += x, sy += y, sxx += x * x, sxy += x * y;
+  }
+  const double n = static_cast<double>(kcs.size());
+  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  fmt::print("plate: log-log slope of Cd over KC 1-20: {:.3f} (Keulegan-Carpenter -1/3)\n", slope);
+  EXPECT_NEAR(slope, -1.0 / 3.0, 0.1) << "guard at the measured -0.328 (32 panels, not converged)";
 }
