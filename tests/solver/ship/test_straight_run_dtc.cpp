@@ -5,8 +5,8 @@
 // planes carry no longitudinal (return) flow under the hull, which is what makes a ship squat in
 // subcritical shallow water (Tuck 1966; C2's depth Froude number is 0.49); what they do carry, the
 // sections' breathing as they pass, lifts the bow. The body pressure's quadratic term -rho |u|^2 / 2
-// (issue 7; solver/section/README.md, "Squat") sinks the hull, the right sign, by 0.5 mm in C2: it
-// does not turn the sign. This test records the errors of the committed method and fails when any
+// and the sections' changing growth rate in phi_t (issue 7; solver/section/README.md, "Squat") sink
+// the hull, the right sign, by 0.5 and 2.1 mm in C2: they do not turn the sign. This test records the errors of the committed method and fails when any
 // gets worse than the committed figure (issue 7): a regression guard, not a validation.
 //
 // Numerics here: 10 planes, 40 body panels, dt 0.08 s (CI's budget: C1 32 s, C2 20 s simulated,
@@ -60,14 +60,15 @@ TEST(StraightRunDtc, C1AndC2ErrorsDoNotGrow) {
     const char* test;
     double t_end, sinkage_error, trim_error;  // |error| of the committed method, per cent, with a margin
   };
-  // Measured (2026-12-14, with the quadratic body pressure), sinkage + down, trim < 0 by the bow;
-  // measured means in brackets:
-  // C1 sinkage +0.005 mm (+0.727), trim +3.904 mm/m (-0.074): errors -99.3 %, +5379 %;
-  // C2 sinkage -2.423 mm (+6.665), trim +11.640 mm/m (-0.836): errors -136.4 %, +1492 %.
-  // Before it (linear body pressure): C1 -0.072 mm, +3.876 mm/m (-110 %, +5341 %); C2 -2.942 mm,
-  // +11.516 mm/m (-144 %, +1478 %): the sinkage errors fell, the trims grew by 0.7 % and 0.9 %.
-  // The ship rises and trims by the stern where it sinks and trims by the bow.
-  for (const Committed& k : {Committed{"C1", 32.0, 105, 5450}, Committed{"C2", 20.0, 140, 1520}}) {
+  // Measured (2026-12-14, with the quadratic body pressure and the deforming sections' d V_n / dt in
+  // phi_t), sinkage + down, trim < 0 by the bow; measured means in brackets:
+  // C1 sinkage +0.294 mm (+0.727), trim +3.830 mm/m (-0.074): errors -59.6 %, +5278 %;
+  // C2 sinkage -0.318 mm (+6.665), trim +11.147 mm/m (-0.836): errors -104.8 %, +1433 %.
+  // Steps of the physics (same numerics): linear body pressure alone C1 -0.072 mm, +3.876 mm/m;
+  // C2 -2.942 mm, +11.516 mm/m (-144 %, +1478 %); with the quadratic term C1 +0.005, +3.904;
+  // C2 -2.423, +11.640 (-136.4 %, +1492 %); with d V_n / dt too: the figures above.
+  // The ship still trims by the stern where it trims by the bow, and in C2 it still rises a little.
+  for (const Committed& k : {Committed{"C1", 32.0, 65, 5300}, Committed{"C2", 20.0, 110, 1450}}) {
     ShipCase c;
     ParamTable t;
     declareShipCase(t, c);
