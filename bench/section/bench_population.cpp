@@ -6,7 +6,7 @@
 // the damping (B_E of the vortex-force load), the budget, and the CPU time of the run.
 //
 //   bench_population [panels 80] [steps_per_period 120] [cycles 3] [seed 1] [levels 6] [merge_every 5]
-//                    [merge_from_cores 6] [merge_cell_cores 1] [near_cell_cores] [amp_rad 0.23]
+//                    [merge_from_cores 6] [merge_cell_cores 1] [near_cell_cores] [amp_rad 0.23] [smooth_every 10]
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -30,20 +30,21 @@ int main(int argc, char** argv) {
   const double cell = argc > 8 ? std::atof(argv[8]) : 1;
   const double near = argc > 9 ? std::atof(argv[9]) : vortex::StationVortices::kDefaultMergeNearCell;
   const double amp = argc > 10 ? std::atof(argv[10]) : 0.23;
+  const int smooth = argc > 11 ? std::atoi(argv[11]) : 10;
   if (panels < 8 || per < 8 || cycles < 1 || levels < 0 || from <= 0 || cell <= 0 || near < 0) {
     fmt::print(stderr, "bench_population: bad arguments (panels >= 8, steps >= 8, cycles >= 1, levels >= 0, from > 0, cell > 0)\n");
     return 2;
   }
   const double edges[] = {0, 1.5, 3, 6, 12, 24, 48, 1e300};
   constexpr int kBands = 7;
-  fmt::print("panels {} steps/period {} cycles {} seed {} merge: levels {} every {} from {} cores, cell {} cores, near cell {} cores\n",
-             panels, per, cycles, seed, levels, every, from, cell, near);
+  fmt::print("panels {} steps/period {} cycles {} seed {} merge: levels {} every {} from {} cores, cell {} cores, near cell {} cores; smoothing every {} steps\n",
+             panels, per, cycles, seed, levels, every, from, cell, near, smooth);
   fmt::print("{:>6} {:>7} | blobs by distance from the body in cores: [0,1.5) [1.5,3) [3,6) [6,12) [12,24) [24,48) [48,-) | median |G| "
              "[0,1.5) [3,6) [12,24) | merged away (total)\n",
              "step", "blobs");
   const std::clock_t c0 = std::clock();
   const auto r = test::viscousRoll(
-      panels, per, cycles, seed, amp, 3, 10, 1, 0,
+      panels, per, cycles, seed, amp, 3, smooth, 1, 0,
       [&](vortex::StationVortices& v) {
         v.setMerging(from, cell, every);
         v.setMergeLevels(levels);

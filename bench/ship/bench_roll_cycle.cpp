@@ -1,7 +1,9 @@
 // Wall time per simulated roll cycle of a roll decay (issue 5), inviscid and viscous
 // (numerics.viscous = true), on all threads.
 //   bench_roll_cycle [--case FILE] [--set key=value ...] [--steps N] [--viscous-steps M]
-//                    [--viscous-only] [--trace FILE] [--json]
+//                    [--viscous-only] [--trace FILE] [--merge-levels L] [--merge-near-cell CORES] [--json]
+// --merge-levels / --merge-near-cell: the viscous stations' population control (StationVortices
+// defaults; 0 0 is the control before 2026-12-14: fixed 1-core cells beyond 6 cores only).
 // Defaults: the default hull's decay (assets/cases/default_roll_decay.toml), 100 inviscid and 20 viscous steps.
 // A short run is extrapolated per cycle and is a lower bound for the viscous one (its blobs build up over
 // the first cycles); a run over whole cycles measures them. The roll period is taken from the run's own
@@ -27,6 +29,7 @@
 #include <vector>
 
 #include "solver/cases/ship_case.hpp"
+#include "solver/section/vortex/station_vortices.hpp"
 
 namespace {
 constexpr double kDefaultStepsPerCycle = 170;
@@ -189,6 +192,8 @@ int main(int argc, char** argv) {
   bool json = false, viscous_only = false;
   std::string case_file = SSFSRVM_SOURCE_DIR "/assets/cases/default_roll_decay.toml", trace_file;
   std::vector<std::string> sets;
+  int merge_levels = ssfsrvm::section::vortex::StationVortices::kDefaultMergeLevels;
+  double merge_near = ssfsrvm::section::vortex::StationVortices::kDefaultMergeNearCell;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--json") == 0) json = true;
     else if (std::strcmp(argv[i], "--viscous-only") == 0) viscous_only = true;
@@ -197,16 +202,25 @@ int main(int argc, char** argv) {
     else if (std::strcmp(argv[i], "--case") == 0 && i + 1 < argc) case_file = argv[++i];
     else if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) sets.emplace_back(argv[++i]);
     else if (std::strcmp(argv[i], "--trace") == 0 && i + 1 < argc) trace_file = argv[++i];
+    else if (std::strcmp(argv[i], "--merge-levels") == 0 && i + 1 < argc) merge_levels = std::atoi(argv[++i]);
+    else if (std::strcmp(argv[i], "--merge-near-cell") == 0 && i + 1 < argc) merge_near = std::atof(argv[++i]);
     else {
       std::fprintf(stderr,
                    "bench_roll_cycle: unknown argument '%s' (--case FILE, --set key=value, --steps N, --viscous-steps M, "
-                   "--viscous-only, --trace FILE, --json)\n",
+                   "--viscous-only, --trace FILE, --merge-levels L, --merge-near-cell CORES, --json)\n",
                    argv[i]);
       return 2;
     }
   }
   if ((!viscous_only && steps < 4) || vsteps < 4) {
     std::fprintf(stderr, "bench_roll_cycle: at least 4 steps each\n");
+    return 2;
+  }
+  try {
+    // The viscous stations' population control (station_vortices.hpp); 0 0 is the earlier one.
+    ssfsrvm::section::vortex::StationVortices::setPopulationDefaults(merge_levels, merge_near);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_roll_cycle: %s\n", e.what());
     return 2;
   }
   std::FILE* trace = nullptr;

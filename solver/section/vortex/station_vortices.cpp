@@ -44,6 +44,20 @@ bool inside(const Contour& loop, std::complex<double> p) {
 }
 }  // namespace
 
+namespace {
+int default_levels = StationVortices::kDefaultMergeLevels;
+double default_near_cell = StationVortices::kDefaultMergeNearCell;
+}  // namespace
+
+StationVortices::StationVortices(double nu, double core, double rho, std::uint64_t seed)
+    : nu_(nu), core_(core), rho_(rho), walk_(seed), merge_levels_(default_levels), merge_near_cell_(default_near_cell) {}
+
+void StationVortices::setPopulationDefaults(int levels, double near_cell_cores) {
+  if (levels < 0 || !(near_cell_cores >= 0))
+    throw InputError("station vortices", "population defaults: levels must be >= 0 and the wall-layer cell >= 0 cores");
+  default_levels = levels, default_near_cell = near_cell_cores;
+}
+
 std::vector<double> StationVortices::slip(const SectionFlow& flow, const std::vector<cplx>& f, const Vec3d& vel) const {
   const Domain& d = flow.domain();
   const cplx ref = flow.spec().ref;

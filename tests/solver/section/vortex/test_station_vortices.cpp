@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "solver/section/vortex/station_vortices.hpp"
+#include "solver/section/vortex/viscous_roll.hpp"
 
 using namespace ssfsrvm::section;
 
@@ -182,4 +183,34 @@ TEST(StationVortices, ModeVelocityIsTheGradientOfTheModePotential) {
   EXPECT_NEAR((std::conj(wn[0][0]) * std::conj(n)).real(), n.real(), 0.02);
   EXPECT_NEAR((std::conj(wn[1][0]) * std::conj(n)).real(), n.imag(), 0.02);
   EXPECT_LT(std::abs(wn[2][0]), 0.02);
+}
+
+// The population control (population.hpp, StationVortices::kDefault*) in a forced roll of Ikeda's
+// rectangle A at a coarse resolution (32 panels, 40 steps per period, 2 periods; viscous_roll.hpp):
+// the merging keeps Kelvin's total, so the circulation of the blobs stays the budget's created minus
+// removed to round-off, with the earlier control (fixed 1-core cells beyond 6 cores) and with the
+// default one (0.25-core cells in the wall layer, cells doubling with the distance beyond); and the
+// default holds fewer blobs than the earlier control, which does not reach the wall layer, where
+// the blobs accumulate (bench_population: 7-8x fewer at 80 panels and 120 steps per period).
+TEST(StationVortices, PopulationControlKeepsKelvinAndBoundsTheWallLayer) {
+  auto run = [](int levels, double near) {
+    std::size_t merged = 0;
+    const auto r = ssfsrvm::section::test::viscousRoll(
+        32, 40, 2, 3, 0.23, 3, 10, 1, 0,
+        [&](vortex::StationVortices& v) {
+          v.setMergeLevels(levels);
+          v.setMergeNearCell(near);
+        },
+        [&](int, const vortex::StationVortices& v, const Contour&) { merged = v.mergedAway(); });
+    return std::make_pair(r, merged);
+  };
+  const auto [earlier, merged_earlier] = run(0, 0.0);
+  const auto [now, merged_now] = run(vortex::StationVortices::kDefaultMergeLevels, vortex::StationVortices::kDefaultMergeNearCell);
+  for (const auto* r : {&earlier, &now}) {
+    EXPECT_NEAR(r->budget.residual(), 0.0, 1e-13 * r->budget.created_abs);
+    EXPECT_GT(r->budget.created_abs, 0.0);
+  }
+  EXPECT_GT(merged_now, merged_earlier);
+  EXPECT_LT(now.blobs, earlier.blobs / 2) << "earlier control " << earlier.blobs;
+  EXPECT_GT(now.blobs, 0u);
 }
