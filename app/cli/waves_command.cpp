@@ -8,6 +8,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "app/cli/commands.hpp"
 #include "solver/analysis/ensemble.hpp"
@@ -37,6 +39,7 @@ struct SectionWaveOptions {
   bool json = false;
   int seeds = 1;
   std::uint64_t seed0 = 1;
+  std::vector<std::string> hold;
 };
 
 nlohmann::json harmonicJson(const analysis::Harmonic& h) {
@@ -100,6 +103,8 @@ void addWavesCommand(CLI::App& app, Runner& run) {
   sc->add_option("--first-seed", o.seed0, "Seed of the first run (then +1, +2, ...), with --viscous")->capture_default_str();
   sc->add_flag("--quadratic-pressure", o.spec.quadratic_pressure,
                "Inviscid: the body pressure's quadratic term -rho |u|^2/2 in the load (the viscous load carries it anyway)");
+  sc->add_option("--hold", o.hold, "Degrees of freedom held at rest (sway, heave, roll; a diagnostic, not the rig)")
+      ->check(CLI::IsMember({"sway", "heave", "roll"}));
   sc->add_flag("--station", o.spec.station,
                "Inviscid: step the body on the flow station as the viscous mode does (velocity Verlet), not RK4");
   sc->add_option("--out", o.out, "CSV of the simulated record (t_s, sway_m, heave_m, roll_deg, wave_m)");
@@ -135,6 +140,7 @@ void addWavesCommand(CLI::App& app, Runner& run) {
       s.body.inertia = s.body.mass * o.gyradius * o.gyradius;
       s.body.rig_stiffness(0, 0) = o.sway_spring / o.model_length;
       s.body.rig_damping(0, 0) = s.body.rig_damping(1, 1) = o.rig_damping / o.model_length;
+      for (const auto& h : o.hold) s.body.free[h == "sway" ? 0 : h == "heave" ? 1 : 2] = false;
       std::optional<waves::FlumeResponse> measured;
       if (!o.record.empty()) {
         waves::FlumeRecordSpec fs;
