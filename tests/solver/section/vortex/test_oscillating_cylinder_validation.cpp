@@ -12,7 +12,11 @@
 // seeds 1-3, 25 phase bins.
 // Measured: Morison Cd 2.176 (+3% of the data's fit), Cm 1.118 (-23%); the binned curve's error
 // against the 70 digitised points is 17.4% rms and 44% at worst (t/T 0.78) of the data's amplitude
-// 3.30, where the 3 seeds' bins scatter by up to 2.4 (seed std). NOT converged in the time step:
+// 3.30, where the 3 seeds' bins scatter by up to 2.4 (seed std). Seeds 4-6 gave Cd 2.955 (+40%),
+// Cm 1.215, rms 25.4%, worst 51%; seeds 1-6 together Cd 2.57 (+21%), Cm 1.17 (-20%), rms 18.5%,
+// worst 40%: a 3-seed Cd scatters by about +-0.4, so its +3% here is this seed set's, not the
+// method's. Panels: 96 panels with 150 steps (2 seeds) gave Cd 2.41, Cm 1.42, rms 50% (noisier).
+// NOT converged in the time step:
 // 200 steps per period (2 seeds) gave Cd 2.84, Cm 1.75 and a noisier curve (seed std up to 6.4, rms
 // error 57%): the vortex force's per-step noise grows as dt falls. So the issue's "within 10% of the
 // amplitude" is NOT met, and the Cd within 10% here is a property of this resolution, not a
