@@ -1,5 +1,6 @@
 # Beam waves (solver/waves): the driver's checks by default; the NTNU comparison and the tank's
-# convergence (about 2 minutes) in a second executable labelled validation and data.
+# convergence (about 2 minutes), and the viscous ensemble at 3061 (about 2 CPU minutes more), in a second
+# executable labelled validation and data.
 ssfsrvm_add_gtest(test_solver_waves
   SOURCES test_flume_record.cpp test_section_waves.cpp
   LIBS ssfsrvm_solver)

@@ -108,3 +108,48 @@ TEST(SectionWavesValidation, ConvergenceOfTheTank) {
   s.beach_gap = 2;
   check("beach gap 2", s);
 }
+
+// Issue 7 with the eddy damping, at the period of the largest inviscid roll error (3061, T 1.158 s): the
+// same comparison on the section's flow station with vortex blobs (nu 1e-6 m^2/s, core the mean wetted
+// panel length, 18.9 mm here), seeds 1 and 2, the amplitudes their means with the 95 % t-interval. At 40
+// panels and 30 steps per period (about 1 CPU minute a seed): the station's defaults (80 panels, 60 steps)
+// cost 7 CPU minutes and more a seed, which the shared machine did not give this session for the four
+// periods. Measured by this test (2026-12-14, at 92a4a41: population control on by default): seeds 1 and 2
+// roll 0.18663 / 0.17172 rad, mean +52.8 % [-28.0, +133.6], sway +48.5 % [+30.2, +66.7], heave +13.5 %
+// [-0.9, +27.9]; before 92a4a41 (`ssfsrvm waves section --period 1.158 --record 3061_2.csv --viscous
+// --panels 40 --steps-per-period 30 --first-seed 1|2`) roll +52.4 / +51.4 %, sway +54.3 / +58.3 %. The
+// inviscid station at the same resolution: roll +22.2 %, sway -5.8 %, heave +8.6 %. The blobs RAISE the
+// roll response (held in sway, seed 1: inviscid +62 %, viscous +101 %), and the section drifts 0.12 m
+// toward the patch on its sway springs (a mean of about 12 N/m against the waves). Not the eddy damping
+// the comparison needs: roll and sway NOT MET, their figures are regression guards; heave met.
+TEST(SectionWavesValidation, NtnuViscousEnsembleAt3061) {
+  Eigen::setNbThreads(1);
+  SSFSRVM_REQUIRE_DATA(file, "experiments/lewis_section_2d_beam_waves_NTNU/3PPH/3061_2.csv");
+  FlumeRecordSpec fs;
+  fs.period = 1.158;
+  const FlumeResponse m = analyseFlumeRecord(analysis::readTable(file), fs);
+  SectionWaveSpec s = waves::test::ntnuSpec(1.158, 0.024);
+  s.window_from = m.window[0] - m.arrival;
+  s.window_to = m.window[1] - m.arrival;
+  s.viscous = true;
+  s.body_panels = 40;
+  s.steps_per_period = 30;
+  const SectionWaveEnsemble e = runSectionInWavesEnsemble(waves::test::ntnuSection(), s, 2, 1);
+  const char* names[3] = {"sway", "heave", "roll"};
+  const analysis::Interval* sim[3] = {&e.sway, &e.heave, &e.roll};
+  const analysis::Harmonic* mea[3] = {&m.sway, &m.heave, &m.roll};
+  // Committed |error| of the means, 0.005 of slack.
+  const double committed[3] = {0.485, 0.15, 0.528};
+  for (const auto& r : e.runs) EXPECT_EQ(r.roll.periods, m.roll.periods);
+  for (int k = 0; k < 3; ++k) {
+    auto seed = [&](std::size_t i) {
+      const analysis::Harmonic* h[3] = {&e.runs[i].sway, &e.runs[i].heave, &e.runs[i].roll};
+      return h[k]->amplitude();
+    };
+    const double a = mea[k]->amplitude(), err = sim[k]->mean / a - 1;
+    fmt::print("3061_2 viscous: {:5} seeds {:.5g}, {:.5g}; mean {:.5g} [{:.5g}, {:.5g}], measured {:.5g}: {:+.1f} % [{:+.1f}, {:+.1f}]{}\n",
+               names[k], seed(0), seed(1), sim[k]->mean, sim[k]->low, sim[k]->high, a, 100 * err, 100 * (sim[k]->low / a - 1),
+               100 * (sim[k]->high / a - 1), std::abs(err) <= 0.15 ? "" : "  NOT MET (15 %): regression guard");
+    EXPECT_LE(std::abs(err), committed[k] + 0.005) << names[k];
+  }
+}
