@@ -66,10 +66,10 @@ struct StationVortexBudget {
 class StationVortices final : public ExternalField {
 public:
   // The population control's defaults (population.hpp; the study in bench/README.md "Population
-  // control"): same-sign blobs nearer than `from` (6 cores) merged in cells of 0.125 core, beyond it
+  // control"): same-sign blobs nearer than `from` (6 cores) merged in cells of 0.0625 core, beyond it
   // cells of `cell` (1 core) doubling with the distance up to 6 times.
   static constexpr int kDefaultMergeLevels = 6;
-  static constexpr double kDefaultMergeNearCell = 0.125;
+  static constexpr double kDefaultMergeNearCell = 0.0625;
   // For programs that compare controls on whole runs (bench_roll_cycle): the levels and wall-layer
   // cell given to stations constructed afterwards. Not for use while stations are being built.
   static void setPopulationDefaults(int levels, double near_cell_cores);

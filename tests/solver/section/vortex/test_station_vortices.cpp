@@ -189,9 +189,10 @@ TEST(StationVortices, ModeVelocityIsTheGradientOfTheModePotential) {
 // rectangle A at a coarse resolution (32 panels, 40 steps per period, 2 periods; viscous_roll.hpp):
 // the merging keeps Kelvin's total, so the circulation of the blobs stays the budget's created minus
 // removed to round-off, with the earlier control (fixed 1-core cells beyond 6 cores) and with the
-// default one (0.25-core cells in the wall layer, cells doubling with the distance beyond); and the
+// default one (0.0625-core cells in the wall layer, cells doubling with the distance beyond); and the
 // default holds fewer blobs than the earlier control, which does not reach the wall layer, where
-// the blobs accumulate (bench_population: 7-8x fewer at 80 panels and 120 steps per period).
+// the blobs accumulate (measured here 884 against 1547 after 2 periods; bench_population at 120
+// panels and 120 steps per period: 6 300-6 700 against 14 800 after 3).
 TEST(StationVortices, PopulationControlKeepsKelvinAndBoundsTheWallLayer) {
   auto run = [](int levels, double near) {
     std::size_t merged = 0;
@@ -211,6 +212,6 @@ TEST(StationVortices, PopulationControlKeepsKelvinAndBoundsTheWallLayer) {
     EXPECT_GT(r->budget.created_abs, 0.0);
   }
   EXPECT_GT(merged_now, merged_earlier);
-  EXPECT_LT(now.blobs, earlier.blobs / 2) << "earlier control " << earlier.blobs;
+  EXPECT_LT(now.blobs, 3 * earlier.blobs / 4) << "earlier control " << earlier.blobs;
   EXPECT_GT(now.blobs, 0u);
 }
