@@ -4,10 +4,16 @@
 // hull) and no longitudinal shallow-water flow (no squat). This test records the errors of the
 // committed method and fails when any gets worse than the committed figure (issue 7): a regression
 // guard, not a validation. Resolution as the shipped case but coarser (16 planes, 60 body panels,
-// dt 0.04 s): a few CPU minutes. Measured (2026-12-14): Y'v -0.0334 (-95.3 %), N'v -0.0121 (-95.9 %),
-// Y'vdot -0.0194 (-394 %), N'vdot +0.0029 (-97.4 %), sinkage' +1.20e-3 (+125 %), trim' -0.0167 (-1241 %:
-// against +1.464e-3, seed 001's Trim* -1.464e-3 in our sign, + bow down; pmm_reference.hpp says why.
-// Until 2026-12-14 the paper's sign was compared as it is printed and this error read -1042 %).
+// dt 0.04 s): a few CPU minutes (27 min wall on the shared machine). Measured (2026-12-14, with the
+// body pressure's quadratic term and the deforming sections' d V_n / dt in phi_t: solver/section/
+// README.md, "Squat"; error = (computed - measured) / |measured|): Y'v -0.0331 (+95.4 %), N'v -0.00915
+// (+96.9 %), Y'vdot -0.0192 (-391 %), N'vdot +0.00296 (-97.3 %), sinkage' -1.00e-4 (+97.9 %: the sign
+// of the measured -4.833e-3 now, 2 % of its size), trim' -0.0164 (-1223 %: against +1.464e-3, seed
+// 001's Trim* -1.464e-3 in our sign, + bow down; pmm_reference.hpp says why. Until 2026-12-14 the
+// paper's sign was compared as it is printed and this error read -1042 %). Before those two terms:
+// Y'v -0.0334 (95.3 %), N'v -0.0121 (95.9 %), Y'vdot -0.0194 (394 %), N'vdot +0.0029 (97.4 %),
+// sinkage' +1.20e-3 (125 %), trim' -0.0167 (1241 %): Y'v and N'v got worse by 0.1 and 1.0 points
+// (inside their guards), the others better.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -48,8 +54,8 @@ TEST(PmmDtc, TestDErrorsDoNotGrow) {
     const char* key;
     double measured, committed_error;  // |error| of the committed method, per cent, with a margin of ~5 points
   };
-  const Figure figures[] = {{"Yv", *d->yv, 100},       {"Nv", *d->nv, 100},          {"Yvdot", *d->yvdot, 400},
-                            {"Nvdot", *d->nvdot, 100}, {"sinkage", *d->sinkage, 130}, {"trim", *d->trim, 1250}};
+  const Figure figures[] = {{"Yv", *d->yv, 100},       {"Nv", *d->nv, 100},          {"Yvdot", *d->yvdot, 396},
+                            {"Nvdot", *d->nvdot, 100}, {"sinkage", *d->sinkage, 103}, {"trim", *d->trim, 1228}};
   for (const auto& f : figures) {
     const double v = p[f.key].get<double>(), err = 100 * (v - f.measured) / std::abs(f.measured);
     std::printf("test D %-8s computed %+.5g measured %+.5g error %+.1f %%\n", f.key, v, f.measured, err);

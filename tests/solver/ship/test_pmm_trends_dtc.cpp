@@ -4,8 +4,12 @@
 // matrix driver (runPmmMatrix, as `ssfsrvm pmm --matrix`) with cheap numerics that fit CI: 10
 // planes, 40 body panels, dt 0.08 s, 40 s (the second 20 s period analysed). Test D at these
 // numerics against the case-file-like 16 planes/60 panels/dt 0.04/60 s of test_pmm_dtc (in
-// brackets): Y'v -0.0334 (-0.0334), N'v -0.0116 (-0.0121), Y'vdot -0.0189 (-0.0194), N'vdot
-// +0.00275 (+0.0029), sinkage' +1.36e-3 (+1.20e-3), trim' -0.0181 (-0.0167).
+// brackets), with the quadratic body pressure and d V_n / dt: Y'v -0.0336 (-0.0331), N'v -0.00862
+// (-0.00915), Y'vdot -0.0185 (-0.0192), N'vdot +0.00278 (+0.00296), sinkage' +6.3e-5 (-1.0e-4),
+// trim' -0.0179 (-0.0164). Sinkage' is now a small residual (the linear and the two new terms
+// nearly cancel) that these numerics do not resolve: it has the other sign at the finer ones.
+// (Before the two terms: Y'v -0.0334 (-0.0334), N'v -0.0116 (-0.0121), Y'vdot -0.0189 (-0.0194),
+// N'vdot +0.00275 (+0.0029), sinkage' +1.36e-3 (+1.20e-3), trim' -0.0181 (-0.0167).)
 // The trends that hold are asserted; what does not is said so below and held as a guard: every
 // value stays within 10 % of the committed one (a change of the method must be looked at).
 // Cost: 4 x 500 steps, about 3.5 CPU minutes.

@@ -19,6 +19,9 @@
 // is born at the bow (every 0.77 s), the size of the measured mean. Steady by 2 s (0.4 L/u) in
 // every run; the window is 2 L/u to the end (straightRunWindow). What the strip quadrature alone
 // gives as the planes pass (C2 with quasi-static planes, no flow): +0.448 mm, -0.718 mm/m.
+// With the quadratic term and d V_n / dt, at the case files' numerics (16/60/0.04): C1 +0.383 mm,
+// +3.900 mm/m; C2 +0.063 mm, +11.180 mm/m (here +0.294, +3.830 and -0.318, +11.147: C2's sinkage is
+// now a residual of nearly cancelling terms, 0.4 mm apart between the two numerics).
 #include <gtest/gtest.h>
 
 #include <cmath>
