@@ -35,7 +35,10 @@
 //      no vorticity is created within 3 cores of z = 0, and blobs that come closer than that are
 //      removed, their circulation recorded (the linear surface cannot resolve a vortex at a core's
 //      distance); a blob above -core is first mirrored about z = -core;
-//   5. population: blobs that enter a beach are removed (budget); merging away from the body (setMerging).
+//   5. population: blobs that enter a beach are removed (budget); every `every` steps same-sign blobs
+//      merged in cells of 0.0625 core within 6 cores of the body (the wall layer, where the blobs
+//      accumulate) and of 1 core doubling with the distance beyond (population.hpp; setMerging,
+//      setMergeNearCell, setMergeLevels; the study in bench/README.md "Population control").
 // Loads: vortexLoad() below (the vortex force with the mode potentials, the station's load) and, as
 // a diagnostic, wallLoad() (the wall relation over a step, plus the skin friction mu omega_wall
 // along t, omega_wall from the blobs' kernels at the panel midpoints).
