@@ -112,15 +112,17 @@ TEST(SectionWavesValidation, ConvergenceOfTheTank) {
 // Issue 7 with the eddy damping, at the period of the largest inviscid roll error (3061, T 1.158 s): the
 // same comparison on the section's flow station with vortex blobs (nu 1e-6 m^2/s, core the mean wetted
 // panel length, 18.9 mm here), seeds 1 and 2, the amplitudes their means with the 95 % t-interval. At 40
-// panels and 30 steps per period (about 1 CPU minute a seed): the station's defaults (80 panels, 60 steps)
-// cost 7 CPU minutes and more a seed, which the shared machine did not give this session for the four
-// periods. Measured by this test (2026-12-14, at 92a4a41: population control on by default): seeds 1 and 2
-// roll 0.18663 / 0.17172 rad, mean +52.8 % [-28.0, +133.6], sway +48.5 % [+30.2, +66.7], heave +13.5 %
-// [-0.9, +27.9]; before 92a4a41 (`ssfsrvm waves section --period 1.158 --record 3061_2.csv --viscous
+// panels and 30 steps per period (this test: 22 CPU s for both seeds; 57 CPU s a seed before the
+// population control): the station's defaults (80 panels, 60 steps) took more than 8 CPU minutes a seed
+// before it and did not finish on the shared machine in this session, nor did the four periods. Measured by this test (2026-12-14, at 7e1ce89: population control's 0.0625-core wall-layer
+// cells): seeds 1 and 2 roll 0.17738 / 0.17994 rad, mean +52.3 % [+38.4, +66.3], sway +56.6 % [+7.0,
+// +106.1], heave +13.3 % [-8.8, +35.3]; at 92a4a41 roll +52.8 %, sway +48.5 %, heave +13.5 %
+// (its 0.125-core cells); before 92a4a41 (`ssfsrvm waves section --period 1.158 --record 3061_2.csv --viscous
 // --panels 40 --steps-per-period 30 --first-seed 1|2`) roll +52.4 / +51.4 %, sway +54.3 / +58.3 %. The
 // inviscid station at the same resolution: roll +22.2 %, sway -5.8 %, heave +8.6 %. The blobs RAISE the
-// roll response (held in sway, seed 1: inviscid +62 %, viscous +101 %), and the section drifts 0.12 m
-// toward the patch on its sway springs (a mean of about 12 N/m against the waves). Not the eddy damping
+// roll response (before 92a4a41, held in sway, seed 1: inviscid +62 %, viscous +101 %), and the section
+// drifts 0.12 m toward the patch on its sway springs (before 92a4a41: a mean of about 12 N/m against the
+// waves, where the wave drift force of a 2-D body is at most rho g a^2 / 2 = 0.7 N/m, along the waves). Not the eddy damping
 // the comparison needs: roll and sway NOT MET, their figures are regression guards; heave met.
 TEST(SectionWavesValidation, NtnuViscousEnsembleAt3061) {
   Eigen::setNbThreads(1);
@@ -139,7 +141,7 @@ TEST(SectionWavesValidation, NtnuViscousEnsembleAt3061) {
   const analysis::Interval* sim[3] = {&e.sway, &e.heave, &e.roll};
   const analysis::Harmonic* mea[3] = {&m.sway, &m.heave, &m.roll};
   // Committed |error| of the means, 0.005 of slack.
-  const double committed[3] = {0.485, 0.15, 0.528};
+  const double committed[3] = {0.566, 0.15, 0.523};
   for (const auto& r : e.runs) EXPECT_EQ(r.roll.periods, m.roll.periods);
   for (int k = 0; k < 3; ++k) {
     auto seed = [&](std::size_t i) {
