@@ -115,6 +115,11 @@ void declareShipCase(ParamTable& t, ShipCase& c) {
   t.add("numerics.core", &c.core, "Vortex blob core radius; 0: the station's default", "m").range(0.0, 10.0);
   t.add("numerics.seed", &c.seed, "Seed of the random walk (station i uses seed + plane id)").range(0, 2147483647);
   t.add("numerics.viscous", &c.viscous, "Viscous flow (random vortex method); false: inviscid potential flow");
+  t.add("numerics.quadratic_pressure", &c.quadratic_pressure,
+        "Inviscid flow stations: the body pressure's quadratic term -rho |u|^2 / 2 (squat at speed); false: linear "
+        "Bernoulli -rho phi_t. At knife-edge bilge keels its mean tip suction is not resolved (solver/section/README.md, Squat)");
+  t.add("numerics.deformation_rate", &c.deformation_rate,
+        "Flow stations: the deforming section's normal acceleration d V_n / dt in phi_t's body condition (forward speed)");
   t.add("numerics.added_mass", &c.added_mass, "Quasi-static stations: include the infinite-frequency added mass");
   t.add("numerics.body_panels", &c.body_panels, "Panels on the wetted body of each station").range(8, 4000);
   t.add("numerics.threads", &c.threads, "Threads over stations; 0: OpenMP's default").range(0, 1024);
@@ -484,6 +489,8 @@ private:
       st.nu = case_.nu;
       st.core = case_.core;
       st.dt = case_.dt;
+      st.quadratic_pressure = case_.quadratic_pressure;
+      st.deformation_rate = case_.deformation_rate;
       tank_ = {{pmm_ ? "pmm_period_s" : "roll_period_estimate_s", t0},      {"wavelength_m", lam},
                {"depth_m", st.flow.domain.depth},    {"half_length_m", st.flow.domain.half_length},
                {"fs_dx_m", st.flow.domain.fs_dx},    {"fs_dx_near_m", st.flow.domain.fs_dx_near},

@@ -81,6 +81,8 @@ struct ShipCase {
   double core = 0;                  // m, blob core radius (0: the station's default)
   int seed = 1;
   bool viscous = false;    // flow stations: random vortex method
+  bool quadratic_pressure = true;  // inviscid flow stations: -rho |u|^2 / 2 on the body (squat)
+  bool deformation_rate = true;    // flow stations: the deforming section's d V_n / dt in phi_t
   bool added_mass = true;  // quasi-static stations: infinite-frequency added mass of the calm section
   int body_panels = 120;
   int threads = 0;         // 0: OpenMP's default

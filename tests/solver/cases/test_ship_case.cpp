@@ -494,3 +494,29 @@ TEST(ShipCase, AFailingVorticitySinkCostsThePicturesOnlyAndIsReportedOnce) {
   }
   EXPECT_EQ(calls, 0);
 }
+
+TEST(ShipCase, TheBodyPressureKeysReachTheFlowStations) {
+  // numerics.quadratic_pressure and numerics.deformation_rate (solver/section/README.md, Squat): at
+  // forward speed each changes the heave load of the same run, and they are set through --set.
+  auto heaveLoad = [](const std::string& off, const std::string& name) {
+    ShipCase c;
+    ParamTable t;
+    declareShipCase(t, c);
+    c.name = name;
+    c.station_model = "flow";
+    c.stations.count = 4;
+    c.dt = 0.02;
+    c.t_end = 0.1;
+    c.speed = 1.0;
+    if (!off.empty()) t.setFromText(off, "false", "--set");
+    auto run = makeShipRun(c, scratch(name));
+    while (!run->finished()) run->step();
+    const RunSnapshot s = run->snapshot();
+    return s.trace[s.trace.size() - 1].load(1);
+  };
+  const double both = heaveLoad("", "pressure_both");
+  const double linear = heaveLoad("numerics.quadratic_pressure", "pressure_linear");
+  const double rigid = heaveLoad("numerics.deformation_rate", "pressure_rigid");
+  EXPECT_GT(std::abs(both - linear), 1e-6 * std::abs(both));
+  EXPECT_GT(std::abs(both - rigid), 1e-6 * std::abs(both));
+}
