@@ -145,4 +145,25 @@ render::HullFigure hullFigure(const TriMesh& hull, const cases::HullReport& r, i
   return f;
 }
 
+render::SectionFlowFigure sectionFlowFigure(const section::StationView& v, const section::VorticityGrid& g,
+                                            bool with_blobs) {
+  render::SectionFlowFigure f;
+  f.omega.x0 = g.y0, f.omega.y0 = g.z0, f.omega.dx = g.dy, f.omega.dy = g.dz;
+  f.omega.nx = g.ny, f.omega.ny = g.nz;
+  f.omega.v = g.omega;
+  f.y0 = static_cast<float>(g.y0), f.y1 = static_cast<float>(g.y0 + g.ny * g.dy);
+  f.z0 = static_cast<float>(g.z0), f.z1 = static_cast<float>(g.z0 + g.nz * g.dz);
+  for (const auto& loop : v.body) {
+    std::vector<std::array<float, 2>> l;
+    for (const auto& q : loop) l.push_back({static_cast<float>(q[0]), static_cast<float>(q[1])});
+    f.body.push_back(std::move(l));
+  }
+  for (const auto& q : v.surface) f.surface.push_back({static_cast<float>(q[0]), static_cast<float>(q[1])});
+  f.show_blobs = with_blobs;
+  if (with_blobs)
+    for (const auto& q : v.blobs)
+      f.blobs.push_back({static_cast<float>(q[0]), static_cast<float>(q[1]), static_cast<float>(q[2])});
+  return f;
+}
+
 }  // namespace ssfsrvm::app

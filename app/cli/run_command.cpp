@@ -22,6 +22,7 @@
 #include <unistd.h>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/hull_figure.hpp"
 #include "app/cli/placement.hpp"
 #include "render/contour.hpp"
 #include "render/image.hpp"
@@ -62,23 +63,10 @@ constexpr int kPictureWidth = 960, kPictureHeight = 480;
 // The snapshot as the section view's figure: the VTK file's grid, window and values, the body and
 // the free surface; blobs off (the field shows them).
 render::SectionFlowFigure vorticityFigure(const cases::VorticitySnapshot& s, double range) {
-  render::SectionFlowFigure f;
+  render::SectionFlowFigure f = app::sectionFlowFigure(s.view, s.grid, false);
   f.title = fmt::format("Plane {}   chi/L = {:.3f}   t = {:.3f} s   vorticity, colours \u00b1{:.3g} 1/s", s.plane,
                         s.chi_over_length, s.t, range);
-  const section::VorticityGrid& g = s.grid;
-  f.omega.x0 = g.y0, f.omega.y0 = g.z0, f.omega.dx = g.dy, f.omega.dy = g.dz;
-  f.omega.nx = g.ny, f.omega.ny = g.nz;
-  f.omega.v = g.omega;
   f.levels.vmax = static_cast<float>(range);
-  f.y0 = static_cast<float>(g.y0), f.y1 = static_cast<float>(g.y0 + g.ny * g.dy);
-  f.z0 = static_cast<float>(g.z0), f.z1 = static_cast<float>(g.z0 + g.nz * g.dz);
-  for (const auto& loop : s.view.body) {
-    std::vector<std::array<float, 2>> l;
-    for (const auto& q : loop) l.push_back({static_cast<float>(q[0]), static_cast<float>(q[1])});
-    f.body.push_back(std::move(l));
-  }
-  for (const auto& q : s.view.surface) f.surface.push_back({static_cast<float>(q[0]), static_cast<float>(q[1])});
-  f.show_blobs = false;
   return f;
 }
 

@@ -264,19 +264,11 @@ render::SectionFlowFigure sectionFigure(const section::StationView& v, double be
   }
   double y0 = -1.5 * b, y1 = 1.5 * b, z0 = -d - 0.6 * b, z1 = 0.55 * b;  // room for the wake below the bilges
   if (!window.empty()) y0 = window.y0, y1 = window.y1, z0 = window.z0, z1 = window.z1;
-  f.y0 = static_cast<float>(y0), f.y1 = static_cast<float>(y1), f.z0 = static_cast<float>(z0), f.z1 = static_cast<float>(z1);
   const section::VorticityGrid g = section::vorticityOnGrid(v, y0, y1, z0, z1, ny, nz);
-  f.omega.x0 = g.y0, f.omega.y0 = g.z0, f.omega.dx = g.dy, f.omega.dy = g.dz;
-  f.omega.nx = g.ny, f.omega.ny = g.nz;
-  f.omega.v = g.omega;
-  for (const auto& loop : v.body) {
-    std::vector<std::array<float, 2>> l;
-    for (const auto& q : loop) l.push_back({static_cast<float>(q[0]), static_cast<float>(q[1])});
-    f.body.push_back(std::move(l));
-  }
-  for (const auto& q : v.surface) f.surface.push_back({static_cast<float>(q[0]), static_cast<float>(q[1])});
-  for (const auto& q : v.blobs)
-    f.blobs.push_back({static_cast<float>(q[0]), static_cast<float>(q[1]), static_cast<float>(q[2])});
+  const std::string text = f.title;
+  f = app::sectionFlowFigure(v, g, true);
+  f.title = text;
+  f.y0 = static_cast<float>(y0), f.y1 = static_cast<float>(y1), f.z0 = static_cast<float>(z0), f.z1 = static_cast<float>(z1);
   return f;
 }
 
