@@ -120,6 +120,15 @@ void declareShipCase(ParamTable& t, ShipCase& c) {
         "Bernoulli -rho phi_t. At knife-edge bilge keels its mean tip suction is not resolved (solver/section/README.md, Squat)");
   t.add("numerics.deformation_rate", &c.deformation_rate,
         "Flow stations: the deforming section's normal acceleration d V_n / dt in phi_t's body condition (forward speed)");
+  t.add("numerics.merge_every", &c.merge_every, "Viscous stations: same-sign blobs merged every this many steps (0: never)")
+      .range(0, 100000);
+  t.add("numerics.merge_near_cell", &c.merge_near_cell,
+        "Viscous stations: merge cell within numerics.merge_from of the body, in cores (0: no merging there)")
+      .range(0.0, 10.0);
+  t.add("numerics.merge_from", &c.merge_from, "Viscous stations: the wall layer's depth for merging, in cores").range(0.0, 1000.0);
+  t.add("numerics.merge_cell", &c.merge_cell, "Viscous stations: merge cell beyond the wall layer, in cores").range(0.0, 100.0);
+  t.add("numerics.merge_levels", &c.merge_levels,
+        "Viscous stations: times the outer merge cell doubles with the distance from the body").range(0, 30);
   t.add("numerics.added_mass", &c.added_mass, "Quasi-static stations: include the infinite-frequency added mass");
   t.add("numerics.body_panels", &c.body_panels, "Panels on the wetted body of each station").range(8, 4000);
   t.add("numerics.threads", &c.threads, "Threads over stations; 0: OpenMP's default").range(0, 1024);
@@ -491,6 +500,8 @@ private:
       st.dt = case_.dt;
       st.quadratic_pressure = case_.quadratic_pressure;
       st.deformation_rate = case_.deformation_rate;
+      st.merge_every = case_.merge_every, st.merge_levels = case_.merge_levels;
+      st.merge_from = case_.merge_from, st.merge_cell = case_.merge_cell, st.merge_near_cell = case_.merge_near_cell;
       tank_ = {{pmm_ ? "pmm_period_s" : "roll_period_estimate_s", t0},      {"wavelength_m", lam},
                {"depth_m", st.flow.domain.depth},    {"half_length_m", st.flow.domain.half_length},
                {"fs_dx_m", st.flow.domain.fs_dx},    {"fs_dx_near_m", st.flow.domain.fs_dx_near},

@@ -83,6 +83,8 @@ struct ShipCase {
   bool viscous = false;    // flow stations: random vortex method
   bool quadratic_pressure = true;  // inviscid flow stations: -rho |u|^2 / 2 on the body (squat)
   bool deformation_rate = true;    // flow stations: the deforming section's d V_n / dt in phi_t
+  int merge_every = 5, merge_levels = 6;  // viscous stations: population control (flow_station.hpp)
+  double merge_from = 6, merge_cell = 1, merge_near_cell = 0.0625;  // in cores
   bool added_mass = true;  // quasi-static stations: infinite-frequency added mass of the calm section
   int body_panels = 120;
   int threads = 0;         // 0: OpenMP's default

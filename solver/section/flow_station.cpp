@@ -14,6 +14,12 @@ namespace ssfsrvm::section {
 
 namespace {
 
+void setPopulationControl(vortex::StationVortices& v, const StationSpec& spec) {
+  v.setMerging(spec.merge_from, spec.merge_cell, spec.merge_every);
+  v.setMergeLevels(spec.merge_levels);
+  v.setMergeNearCell(spec.merge_near_cell);
+}
+
 using Eigen::VectorXd;
 
 // Signed distance of p to a closed polygon: > 0 outside (in the fluid), < 0 inside.
@@ -212,7 +218,7 @@ public:
       // field's branch cuts under the surface state).
       centre_ = vortex::wettedCentroid(*body_);
       vortices_->setCentre(centre_);
-      vortices_->setMerging(6, 1, 5);
+      setPopulationControl(*vortices_, spec_);
       vortices_->setFieldTolerance(spec_.field_tol);
       field_ = std::make_shared<FrozenFieldCache>(vortices_);
     }
@@ -413,7 +419,7 @@ public:
       centre_ = cplx(cr, ci);
       vortices_ = std::make_shared<vortex::StationVortices>(spec_.nu, core, spec_.flow.rho, spec_.seed);
       vortices_->setCentre(centre_);
-      vortices_->setMerging(6, 1, 5);
+      setPopulationControl(*vortices_, spec_);
       vortices_->setFieldTolerance(spec_.field_tol);
       vortices_->restore(r);
       field_ = std::make_shared<FrozenFieldCache>(vortices_);

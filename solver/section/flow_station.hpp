@@ -52,6 +52,12 @@ struct StationSpec {
   // The deforming contour's normal acceleration in phi_t's body condition (SectionFlow::
   // setBodyStreamFunctionRate): the pressure of a section whose growth rate changes.
   bool deformation_rate = true;
+  // Population control of the viscous station (vortex/population.hpp, StationVortices::setMerging):
+  // every merge_every steps same-sign blobs merge in cells of merge_near_cell cores within merge_from
+  // cores of the body and of merge_cell cores beyond, doubling with the distance over merge_levels
+  // levels. Defaults from the Ikeda A study in bench/README.md (0 levels and 0 near cell: the old control).
+  int merge_every = 5, merge_levels = 6;
+  double merge_from = 6, merge_cell = 1, merge_near_cell = 0.0625;
 };
 
 std::unique_ptr<StationModel> makeFlowStation(const StationSpec& spec);

@@ -520,3 +520,28 @@ TEST(ShipCase, TheBodyPressureKeysReachTheFlowStations) {
   EXPECT_GT(std::abs(both - linear), 1e-6 * std::abs(both));
   EXPECT_GT(std::abs(both - rigid), 1e-6 * std::abs(both));
 }
+
+TEST(ShipCase, ThePopulationControlKeysReachTheViscousStations) {
+  // numerics.merge_every = 0 switches the merging off: the same run then keeps more blobs.
+  auto blobs = [](const std::string& every, const std::string& name) {
+    ShipCase c;
+    ParamTable t;
+    declareShipCase(t, c);
+    c.name = name;
+    c.station_model = "flow";
+    c.viscous = true;
+    c.stations.count = 2;
+    c.dt = 0.01;
+    c.t_end = 0.1;
+    c.heel_deg = 5;
+    t.setFromText("numerics.merge_every", every, "--set");
+    auto run = makeShipRun(c, scratch(name));
+    while (!run->finished()) run->step();
+    std::size_t n = 0;
+    for (const auto& v : run->snapshot().stations) n += v.blobs.size();
+    return n;
+  };
+  const std::size_t merged = blobs("5", "merge_on"), kept = blobs("0", "merge_off");
+  EXPECT_GT(merged, 20u);
+  EXPECT_LT(merged, kept);
+}
