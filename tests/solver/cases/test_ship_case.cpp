@@ -495,23 +495,32 @@ TEST(ShipCase, AFailingVorticitySinkCostsThePicturesOnlyAndIsReportedOnce) {
   EXPECT_EQ(calls, 0);
 }
 
+namespace {
+
+// A short flow-station run of the default hull with one key set through --set (none when empty).
+RunSnapshot flowRunWith(ShipCase c, const std::string& key, const std::string& value) {
+  ParamTable t;
+  declareShipCase(t, c);
+  c.station_model = "flow";
+  if (!key.empty()) t.setFromText(key, value, "--set");
+  auto run = makeShipRun(c, scratch(c.name));
+  while (!run->finished()) run->step();
+  return run->snapshot();
+}
+
+}  // namespace
+
 TEST(ShipCase, TheBodyPressureKeysReachTheFlowStations) {
   // numerics.quadratic_pressure and numerics.deformation_rate (solver/section/README.md, Squat): at
-  // forward speed each changes the heave load of the same run, and they are set through --set.
+  // forward speed each changes the heave load of the same run.
   auto heaveLoad = [](const std::string& off, const std::string& name) {
     ShipCase c;
-    ParamTable t;
-    declareShipCase(t, c);
     c.name = name;
-    c.station_model = "flow";
     c.stations.count = 4;
     c.dt = 0.02;
     c.t_end = 0.1;
     c.speed = 1.0;
-    if (!off.empty()) t.setFromText(off, "false", "--set");
-    auto run = makeShipRun(c, scratch(name));
-    while (!run->finished()) run->step();
-    const RunSnapshot s = run->snapshot();
+    const RunSnapshot s = flowRunWith(c, off, "false");
     return s.trace[s.trace.size() - 1].load(1);
   };
   const double both = heaveLoad("", "pressure_both");
@@ -525,20 +534,14 @@ TEST(ShipCase, ThePopulationControlKeysReachTheViscousStations) {
   // numerics.merge_every = 0 switches the merging off: the same run then keeps more blobs.
   auto blobs = [](const std::string& every, const std::string& name) {
     ShipCase c;
-    ParamTable t;
-    declareShipCase(t, c);
     c.name = name;
-    c.station_model = "flow";
     c.viscous = true;
     c.stations.count = 2;
     c.dt = 0.01;
     c.t_end = 0.1;
     c.heel_deg = 5;
-    t.setFromText("numerics.merge_every", every, "--set");
-    auto run = makeShipRun(c, scratch(name));
-    while (!run->finished()) run->step();
     std::size_t n = 0;
-    for (const auto& v : run->snapshot().stations) n += v.blobs.size();
+    for (const auto& v : flowRunWith(c, "numerics.merge_every", every).stations) n += v.blobs.size();
     return n;
   };
   const std::size_t merged = blobs("5", "merge_on"), kept = blobs("0", "merge_off");
