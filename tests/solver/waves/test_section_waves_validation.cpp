@@ -124,6 +124,18 @@ TEST(SectionWavesValidation, ConvergenceOfTheTank) {
 // drifts 0.12 m toward the patch on its sway springs (before 92a4a41: a mean of about 12 N/m against the
 // waves, where the wave drift force of a 2-D body is at most rho g a^2 / 2 = 0.7 N/m, along the waves). Not the eddy damping
 // the comparison needs: roll and sway NOT MET, their figures are regression guards; heave met.
+// Convergence at 3061 (7e1ce89, `ssfsrvm waves section --period 1.158 --record 3061_2.csv --viscous
+// [--panels P] [--steps-per-period N] [--first-seed S]`; core = panel length; error of simulated / measured):
+//   panels  steps/T  core mm  seed  sway     heave    roll     CPU s
+//   40      30       18.9     1, 2  +60.5 / +52.7, +15.0 / +11.6, +51.3 / +53.4  (this test)
+//   40      60       18.9     1     +51.8 %  +14.5 %  +52.2 %  22
+//   80      60       9.45     1     +13.9 %  +11.6 %  +33.6 %  67   (the station's defaults)
+//   80      60       9.45     2     +29.6 %  +8.0 %   +24.9 %  62
+//   120     60       6.3      1     +33.5 %  +10.9 %  +32.2 %  129
+//   80      120      9.45     1     +41.3 %  +10.2 %  +29.4 %  117
+// From the defaults one finer step moves roll by -1.4 (panels) and -4.2 (dt) points, inside the seed
+// spread there (8.7 points between seeds 1 and 2); sway is seed noise (14-41 %). At the defaults viscous
+// roll is +25 to +34 %, the inviscid station's +16.5 %: the blobs raise the response at every resolution.
 TEST(SectionWavesValidation, NtnuViscousEnsembleAt3061) {
   Eigen::setNbThreads(1);
   SSFSRVM_REQUIRE_DATA(file, "experiments/lewis_section_2d_beam_waves_NTNU/3PPH/3061_2.csv");
