@@ -117,7 +117,8 @@ void declareShipCase(ParamTable& t, ShipCase& c) {
   t.add("numerics.viscous", &c.viscous, "Viscous flow (random vortex method); false: inviscid potential flow");
   t.add("numerics.quadratic_pressure", &c.quadratic_pressure,
         "Inviscid flow stations: the body pressure's quadratic term -rho |u|^2 / 2 (squat at speed); false: linear "
-        "Bernoulli -rho phi_t. At knife-edge bilge keels its mean tip suction is not resolved (solver/section/README.md, Squat)");
+        "Bernoulli -rho phi_t, the linear theory's (the default: at knife-edge bilge keels the term's mean tip suction is not "
+        "resolved by the panels; solver/section/README.md, Squat)");
   t.add("numerics.deformation_rate", &c.deformation_rate,
         "Flow stations: the deforming section's normal acceleration d V_n / dt in phi_t's body condition (forward speed)");
   t.add("numerics.merge_every", &c.merge_every, "Viscous stations: same-sign blobs merged every this many steps (0: never)")

@@ -48,7 +48,8 @@ struct StationSpec {
   // The body pressure's quadratic term -rho |u|^2 / 2 in the inviscid station's rest (FlowSpec::
   // body_quadratic; squat at speed). The viscous station never adds it: its vortex-force load carries
   // the quadratic pressure through the boundary-layer vorticity (solver/section/README.md, "Squat").
-  bool quadratic_pressure = true;
+  // Off by default (the linear theory): at knife-edge keels its mean tip suction is not resolved.
+  bool quadratic_pressure = false;
   // The deforming contour's normal acceleration in phi_t's body condition (SectionFlow::
   // setBodyStreamFunctionRate): the pressure of a section whose growth rate changes.
   bool deformation_rate = true;

@@ -513,21 +513,21 @@ RunSnapshot flowRunWith(ShipCase c, const std::string& key, const std::string& v
 TEST(ShipCase, TheBodyPressureKeysReachTheFlowStations) {
   // numerics.quadratic_pressure and numerics.deformation_rate (solver/section/README.md, Squat): at
   // forward speed each changes the heave load of the same run.
-  auto heaveLoad = [](const std::string& off, const std::string& name) {
+  auto heaveLoad = [](const std::string& key, const std::string& value, const std::string& name) {
     ShipCase c;
     c.name = name;
     c.stations.count = 4;
     c.dt = 0.02;
     c.t_end = 0.1;
     c.speed = 1.0;
-    const RunSnapshot s = flowRunWith(c, off, "false");
+    const RunSnapshot s = flowRunWith(c, key, value);
     return s.trace[s.trace.size() - 1].load(1);
   };
-  const double both = heaveLoad("", "pressure_both");
-  const double linear = heaveLoad("numerics.quadratic_pressure", "pressure_linear");
-  const double rigid = heaveLoad("numerics.deformation_rate", "pressure_rigid");
-  EXPECT_GT(std::abs(both - linear), 1e-6 * std::abs(both));
-  EXPECT_GT(std::abs(both - rigid), 1e-6 * std::abs(both));
+  const double defaults = heaveLoad("", "", "pressure_defaults");
+  const double quadratic = heaveLoad("numerics.quadratic_pressure", "true", "pressure_quadratic");
+  const double rigid = heaveLoad("numerics.deformation_rate", "false", "pressure_rigid");
+  EXPECT_GT(std::abs(quadratic - defaults), 1e-6 * std::abs(defaults));
+  EXPECT_GT(std::abs(rigid - defaults), 1e-6 * std::abs(defaults));
 }
 
 TEST(ShipCase, ThePopulationControlKeysReachTheViscousStations) {

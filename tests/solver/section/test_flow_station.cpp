@@ -399,7 +399,7 @@ TEST(FlowStation, QuadraticSuctionGrowsAsTheBottomComesCloser) {
   EXPECT_GT(last, 1.2);
 }
 
-// The station adds the quadratic term to rest when inviscid (StationSpec::quadratic_pressure, on by
+// The station adds the quadratic term to rest when inviscid (StationSpec::quadratic_pressure, off by
 // default) and not otherwise: a heaving semicircle's loads differ between the two by exactly the
 // flow's quadratic load.
 TEST(FlowStation, InviscidStationCarriesTheQuadraticPressure) {
