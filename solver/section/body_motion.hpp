@@ -32,4 +32,8 @@ struct FreeBody {
   Eigen::Matrix3d rig_damping = Eigen::Matrix3d::Zero();
 };
 
+// Accelerations of the body's free DOFs from total * acc = rhs restricted to them (total: mass plus
+// added mass); held DOFs get zero.
+Eigen::Vector3d freeAccelerations(const Eigen::Matrix3d& total, const Eigen::Vector3d& rhs, const FreeBody& body);
+
 }  // namespace ssfsrvm::section

@@ -285,20 +285,7 @@ Record runFree(const SectionFlow& flow, const FreeBody& body, const Kinematics& 
   // Accelerations of the free DOFs from (M + A) acc = A_4 + weight + rig, held DOFs at zero acceleration.
   auto accelerations = [&](const Vec3d& rest, const Vec3d& x, const Vec3d& v) {
     const Vec3d rhs = rest + flow.hydrostatic(x) + weight - body.rig_stiffness * (x - initial.x) - body.rig_damping * v;
-    std::vector<int> fr;
-    for (int k = 0; k < 3; ++k)
-      if (body.free[k]) fr.push_back(k);
-    Vec3d acc = Vec3d::Zero();
-    if (fr.empty()) return acc;
-    Eigen::MatrixXd S(fr.size(), fr.size());
-    Eigen::VectorXd b(fr.size());
-    for (std::size_t i = 0; i < fr.size(); ++i) {
-      b(static_cast<Eigen::Index>(i)) = rhs(fr[i]);
-      for (std::size_t j = 0; j < fr.size(); ++j) S(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = total(fr[i], fr[j]);
-    }
-    const Eigen::VectorXd a = S.partialPivLu().solve(b);
-    for (std::size_t i = 0; i < fr.size(); ++i) acc(fr[i]) = a(static_cast<Eigen::Index>(i));
-    return acc;
+    return freeAccelerations(total, rhs, body);
   };
   VectorXd s = VectorXd::Zero(2 * m + 6);
   s.segment<3>(2 * m) = initial.x;

@@ -111,21 +111,7 @@ Record runStationFree(const Contour& body, const SectionWaveSpec& s, const Tank&
   const Vec3d weight(0, -s.body.mass * s.g, 0);
   auto accelerations = [&](const SectionLoads& l, const Vec3d& x, const Vec3d& v) {
     const Vec3d rhs = l.rest + weight - s.body.rig_stiffness * x - s.body.rig_damping * v;
-    const Mat3d total = M + l.added_mass;
-    std::vector<int> fr;
-    for (int k = 0; k < 3; ++k)
-      if (s.body.free[static_cast<std::size_t>(k)]) fr.push_back(k);
-    Vec3d acc = Vec3d::Zero();
-    if (fr.empty()) return acc;
-    Eigen::MatrixXd S(fr.size(), fr.size());
-    Eigen::VectorXd b(fr.size());
-    for (std::size_t i = 0; i < fr.size(); ++i) {
-      b(static_cast<Eigen::Index>(i)) = rhs(fr[i]);
-      for (std::size_t j = 0; j < fr.size(); ++j) S(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = total(fr[i], fr[j]);
-    }
-    const Eigen::VectorXd a = S.partialPivLu().solve(b);
-    for (std::size_t i = 0; i < fr.size(); ++i) acc(fr[i]) = a(static_cast<Eigen::Index>(i));
-    return acc;
+    return freeAccelerations(M + l.added_mass, rhs, s.body);
   };
   // The surface node nearest the probe (the nodes stay: the section is set once).
   std::size_t probe = 0;
