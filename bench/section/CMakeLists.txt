@@ -5,3 +5,6 @@ target_link_libraries(bench_boundary_solve PRIVATE ssfsrvm_solver ssfsrvm_warnin
 add_executable(bench_population bench_population.cpp)
 target_link_libraries(bench_population PRIVATE ssfsrvm_solver ssfsrvm_warnings)
 target_include_directories(bench_population PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+# The element treecode of CauchySolver::velocityAt at a station's blobs, one and four solutions.
+add_executable(bench_cauchy_velocity bench_cauchy_velocity.cpp)
+target_link_libraries(bench_cauchy_velocity PRIVATE ssfsrvm_solver ssfsrvm_warnings)

@@ -64,23 +64,71 @@ void cauchyRow(const std::vector<cplx>& z, std::size_t i, std::vector<cplx>& row
   row[i] = -s;
 }
 
-// - sum_{k >= 1} (A_k / k) t^k, t = h / (z - c), added into (sr, si) at the m points (x, y): the far
-// field of fast::farLogSeries over many points, in real arithmetic so that the loop over the points
-// vectorises.
-void farLogSeriesAt(const cplx* A, int p, cplx c, double h, const double* x, const double* y, std::size_t m, double* sr,
-                    double* si) {
-  double ar[64], ai[64];
-  for (int k = 1; k < p; ++k) ar[k] = A[k].real() / k, ai[k] = A[k].imag() / k;
-  const double cx = c.real(), cy = c.imag();
-  for (std::size_t q = 0; q < m; ++q) {
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define SSFSRVM_CAUCHY_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define SSFSRVM_CAUCHY_CLONES
+#endif
+
+// The element treecode's points come in groups of at most kGroup; the kernels below run over a
+// whole group padded to kGroup (fixed trip counts the compiler vectorises: 2 AVX-512 vectors).
+constexpr std::size_t kGroup = 16;
+
+// - sum_{k >= 1} (A_k / k) t^k, t = h / (z - c), added into (sr, si) at the kGroup points (x, y): the
+// far field of fast::farLogSeries, with ar, ai = A_k / k. Horner over k outside, the points inside.
+SSFSRVM_CAUCHY_CLONES void farLogSeriesAt(const double* __restrict ar, const double* __restrict ai, int p, double cx,
+                                          double cy, double h, const double* __restrict x, const double* __restrict y,
+                                          double* __restrict sr, double* __restrict si) {
+  alignas(64) double tr[kGroup], ti[kGroup], s_r[kGroup], s_i[kGroup];
+#pragma omp simd
+  for (std::size_t q = 0; q < kGroup; ++q) {
     const double dx = x[q] - cx, dy = y[q] - cy, inv = h / (dx * dx + dy * dy);
-    const double tr = dx * inv, ti = -dy * inv;  // h / (z - c)
-    double s_r = 0, s_i = 0;
-    for (int k = p - 1; k >= 1; --k) {
-      const double u = s_r + ar[k], v = s_i + ai[k];
-      s_r = u * tr - v * ti, s_i = u * ti + v * tr;
+    tr[q] = dx * inv, ti[q] = -dy * inv;  // h / (z - c)
+    s_r[q] = 0, s_i[q] = 0;
+  }
+  for (int k = p - 1; k >= 1; --k) {
+    const double a = ar[k], b = ai[k];
+#pragma omp simd
+    for (std::size_t q = 0; q < kGroup; ++q) {
+      const double u = s_r[q] + a, v = s_i[q] + b;
+      s_r[q] = u * tr[q] - v * ti[q], s_i[q] = u * ti[q] + v * tr[q];
     }
-    sr[q] -= s_r, si[q] -= s_i;
+  }
+  for (std::size_t q = 0; q < kGroup; ++q) sr[q] -= s_r[q], si[q] -= s_i[q];
+}
+
+// For the group's points and each near element e (ends za, zb): ln(|zb - z0|^2 / |za - z0|^2) into
+// ratio (before its log) and u_b conj(u_a) into (qre, qim) (before its atan2), element-major.
+SSFSRVM_CAUCHY_CLONES void nearElementTerms(const double* __restrict ex, const double* __restrict ey, std::size_t nn,
+                                            const double* __restrict x, const double* __restrict y, double* __restrict ratio,
+                                            double* __restrict qre, double* __restrict qim) {
+  for (std::size_t e = 0; e < nn; ++e) {
+    const double xa = ex[2 * e], ya = ey[2 * e], xb = ex[2 * e + 1], yb = ey[2 * e + 1];
+    double* __restrict re = ratio + e * kGroup;
+    double* __restrict qr = qre + e * kGroup;
+    double* __restrict qi = qim + e * kGroup;
+#pragma omp simd
+    for (std::size_t q = 0; q < kGroup; ++q) {
+      const double uar = xa - x[q], uai = ya - y[q], ubr = xb - x[q], ubi = yb - y[q];
+      re[q] = (ubr * ubr + ubi * ubi) / (uar * uar + uai * uai);
+      qr[q] = ubr * uar + ubi * uai, qi[q] = ubi * uar - ubr * uai;
+    }
+  }
+}
+
+// (sr, si) += sum_e k_e (lnr_e / 2 + i arg_e) over the near elements, element-major arrays.
+SSFSRVM_CAUCHY_CLONES void nearElementSum(const double* __restrict kre, const double* __restrict kim, std::size_t nn,
+                                          const double* __restrict lnr, const double* __restrict arg, double* __restrict sr,
+                                          double* __restrict si) {
+  for (std::size_t e = 0; e < nn; ++e) {
+    const double a = kre[e], b = kim[e];
+    const double* __restrict l = lnr + e * kGroup;
+    const double* __restrict g = arg + e * kGroup;
+#pragma omp simd
+    for (std::size_t q = 0; q < kGroup; ++q) {
+      const double lr = 0.5 * l[q];
+      sr[q] += a * lr - b * g[q], si[q] += a * g[q] + b * lr;
+    }
   }
 }
 
@@ -258,36 +306,45 @@ std::vector<std::vector<cplx>> CauchySolver::velocityAt(const std::vector<const 
   constexpr double theta = 0.5;
   const int p = fast::treecodeOrder(tol, theta);
   const auto P = static_cast<std::size_t>(p);
-  // k_e = df/dz on each element and the cells' moments, per solution.
-  std::vector<std::vector<cplx>> k(ns, std::vector<cplx>(n)), A(ns);
-  for (std::size_t r = 0; r < ns; ++r) {
-    const auto& f = *fs[r];
-    for (std::size_t a = 0; a < n; ++a) {
-      const std::size_t b = (a + 1) % n;
-      k[r][a] = (f[b] - f[a]) / (z[b] - z[a]);
+  // k_e = df/dz on each element and the cells' moments A_k, per solution; the far series takes
+  // A_k / k in real and imaginary parts.
+  std::vector<std::vector<double>> k_re(ns, std::vector<double>(n)), k_im(ns, std::vector<double>(n)), a_re(ns), a_im(ns);
+  {
+    std::vector<cplx> kr(n), A;
+    for (std::size_t r = 0; r < ns; ++r) {
+      const auto& f = *fs[r];
+      for (std::size_t a = 0; a < n; ++a) {
+        const std::size_t b = (a + 1) % n;
+        kr[a] = (f[b] - f[a]) / (z[b] - z[a]);
+        k_re[r][a] = kr[a].real(), k_im[r][a] = kr[a].imag();
+      }
+      elements_.moments(
+          p,
+          [&](std::uint32_t a, cplx c, double h, cplx* m) {
+            const std::size_t b = (a + 1) % n;
+            fast::addPointMoments(kr[a], z[b], c, h, p, m);
+            fast::addPointMoments(-kr[a], z[a], c, h, p, m);
+          },
+          A);
+      a_re[r].resize(A.size()), a_im[r].resize(A.size());
+      for (std::size_t i = 0; i < A.size(); ++i) {
+        const double kk = static_cast<double>(std::max<std::size_t>(i % P, 1));
+        a_re[r][i] = A[i].real() / kk, a_im[r][i] = A[i].imag() / kk;
+      }
     }
-    const auto& kr = k[r];
-    elements_.moments(
-        p,
-        [&](std::uint32_t a, cplx c, double h, cplx* m) {
-          const std::size_t b = (a + 1) % n;
-          fast::addPointMoments(kr[a], z[b], c, h, p, m);
-          fast::addPointMoments(-kr[a], z[a], c, h, p, m);
-        },
-        A[r]);
   }
   // The points in groups (the leaves of a tree over them, kGroup points at most): one traversal per
   // group. A cell is far for the whole group when cl.r <= theta (|c_T - c| - r_T), which implies the
   // single point's test cl.r <= theta |z0 - c| for each point of the group: the same error bound.
-  // The far series are then summed cell by cell over the group's points (a loop the compiler
-  // vectorises), the near elements exactly.
-  constexpr int kGroup = 16;
-  const fast::SourceTree groups(z0, {}, kGroup);
+  // The far series are then summed cell by cell over the group's points, the near elements exactly,
+  // both over the group padded to kGroup points (the padding repeats its first point and is dropped).
+  const fast::SourceTree groups(z0, {}, static_cast<int>(kGroup));
   const auto& cells = elements_.cells();
   const auto& order = groups.order();
   std::vector<std::int32_t> far;
   std::vector<std::uint32_t> near;
-  std::vector<double> gx, gy, sr, si, ratio, qre, qim, lnr, arg;
+  std::vector<double> ex, ey, kre, kim, ratio, qre, qim, lnr, arg;
+  alignas(64) double gx[kGroup], gy[kGroup], sr[kGroup], si[kGroup];
   for (const auto& g : groups.cells()) {
     if (g.child >= 0) continue;
     far.clear(), near.clear();
@@ -298,33 +355,33 @@ std::vector<std::vector<cplx>> CauchySolver::velocityAt(const std::vector<const 
         },
         [&](std::int32_t id) { far.push_back(id); }, [&](std::uint32_t a) { near.push_back(a); });
     const std::size_t m = g.e - g.b;
-    gx.resize(m), gy.resize(m);
-    for (std::size_t q = 0; q < m; ++q) gx[q] = z0[order[g.b + q]].real(), gy[q] = z0[order[g.b + q]].imag();
+    for (std::size_t q = 0; q < kGroup; ++q) {
+      const cplx zq = z0[order[g.b + (q < m ? q : 0)]];
+      gx[q] = zq.real(), gy[q] = zq.imag();
+    }
     // log((z_b - z0) / (z_a - z0)) = ln(|u_b|^2 / |u_a|^2) / 2 + i arg(u_b conj(u_a)) for every point and
     // near element, the logs and args over the whole block at once (fast/vector_math.hpp).
-    const std::size_t nn = near.size(), mn = m * nn;
+    const std::size_t nn = near.size(), mn = kGroup * nn;
+    ex.resize(2 * nn), ey.resize(2 * nn), kre.resize(nn), kim.resize(nn);
     ratio.resize(mn), qre.resize(mn), qim.resize(mn), lnr.resize(mn), arg.resize(mn);
-    for (std::size_t q = 0; q < m; ++q)
-      for (std::size_t e = 0; e < nn; ++e) {
-        const std::uint32_t a = near[e];
-        const cplx zi(gx[q], gy[q]), ua = z[a] - zi, ub = z[(a + 1) % n] - zi, qq = ub * std::conj(ua);
-        ratio[q * nn + e] = std::norm(ub) / std::norm(ua);
-        qre[q * nn + e] = qq.real(), qim[q * nn + e] = qq.imag();
-      }
+    for (std::size_t e = 0; e < nn; ++e) {
+      const std::uint32_t a = near[e];
+      const cplx za = z[a], zb = z[(a + 1) % n];
+      ex[2 * e] = za.real(), ey[2 * e] = za.imag(), ex[2 * e + 1] = zb.real(), ey[2 * e + 1] = zb.imag();
+    }
+    nearElementTerms(ex.data(), ey.data(), nn, gx, gy, ratio.data(), qre.data(), qim.data());
     fast::logs(ratio.data(), lnr.data(), mn);
     fast::atan2s(qim.data(), qre.data(), arg.data(), mn);
     for (std::size_t r = 0; r < ns; ++r) {
-      sr.assign(m, 0.0), si.assign(m, 0.0);
+      std::fill(sr, sr + kGroup, 0.0), std::fill(si, si + kGroup, 0.0);
       for (std::int32_t id : far) {
         const auto& cl = cells[static_cast<std::size_t>(id)];
-        farLogSeriesAt(&A[r][static_cast<std::size_t>(id) * P], p, cl.c, cl.h, gx.data(), gy.data(), m, sr.data(), si.data());
+        const std::size_t o = static_cast<std::size_t>(id) * P;
+        farLogSeriesAt(&a_re[r][o], &a_im[r][o], p, cl.c.real(), cl.c.imag(), cl.h, gx, gy, sr, si);
       }
-      const auto& kr = k[r];
-      for (std::size_t q = 0; q < m; ++q) {
-        cplx s(sr[q], si[q]);
-        for (std::size_t e = 0; e < nn; ++e) s += kr[near[e]] * cplx(0.5 * lnr[q * nn + e], arg[q * nn + e]);
-        w[r][order[g.b + q]] = s / cplx(0, 2 * M_PI);
-      }
+      for (std::size_t e = 0; e < nn; ++e) kre[e] = k_re[r][near[e]], kim[e] = k_im[r][near[e]];
+      nearElementSum(kre.data(), kim.data(), nn, lnr.data(), arg.data(), sr, si);
+      for (std::size_t q = 0; q < m; ++q) w[r][order[g.b + q]] = cplx(sr[q], si[q]) / cplx(0, 2 * M_PI);
     }
   }
   return w;

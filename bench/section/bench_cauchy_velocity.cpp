@@ -1,0 +1,132 @@
+// The boundary's Cauchy integral at a station's blobs (issue 5): CauchySolver::velocityAt by the
+// element treecode at tolerance 1e-6, for one solution and for four at the same points (the
+// predictor's call: the flow and the three modes), against the element sums point by point
+// (tol = 0) for the error. CPU seconds of the one thread, best of k.
+//   bench_cauchy_velocity [N ...] [--repeats K] [--json]     (default N: 1000 3000 10000 30000)
+// Section: bench_station_step's half-immersed circle R = 0.14 m (80 body panels, the default hull's
+// station size, and its free surface), the points seeded as its blobs: 40 % in a boundary layer
+// within 4 cores (0.004 m) of the wall, 60 % in a wake disc of 4 R, all 3.5 cores below the surface.
+#include <ctime>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "solver/section/section_flow.hpp"
+#include "solver/section/shapes2d.hpp"
+
+namespace {
+using namespace ssfsrvm;
+using namespace ssfsrvm::section;
+using cplx = std::complex<double>;
+
+constexpr double kR = 0.14, kCore = 0.004;
+
+FlowSpec spec() {
+  FlowSpec f;
+  f.domain.depth = 0.78;
+  f.domain.half_length = 6.4;
+  f.domain.body_panels = 80;
+  f.domain.fs_dx = 0.078;
+  f.domain.fs_dx_near = 0.01;
+  f.domain.fs_growth = 1.15;
+  f.domain.closure_dx_max = 0.2;
+  f.beach = {2.3, 6.28};
+  return f;
+}
+
+std::vector<cplx> seededPoints(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<cplx> p;
+  for (std::size_t j = 0; j < n; ++j) {
+    cplx q;
+    do {
+      if (j % 5 < 2) q = std::polar(kR + kCore * (0.5 + 3.5 * u(rng)), -std::numbers::pi * u(rng));
+      else q = std::polar(kR + 4 * kR * std::sqrt(u(rng)), -std::numbers::pi * u(rng));
+    } while (q.imag() > -3.5 * kCore);
+    p.push_back(q);
+  }
+  return p;
+}
+
+double cpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+double relL2(const std::vector<cplx>& a, const std::vector<cplx>& b) {
+  double e = 0, s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) e += std::norm(a[i] - b[i]), s += std::norm(b[i]);
+  return std::sqrt(e / s);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::size_t> sizes;
+  int repeats = 5;
+  bool json = false;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--json") == 0) json = true;
+    else if (std::strcmp(argv[i], "--repeats") == 0 && i + 1 < argc) repeats = std::max(1, std::atoi(argv[++i]));
+    else if (argv[i][0] >= '0' && argv[i][0] <= '9') sizes.push_back(std::stoul(argv[i]));
+    else {
+      std::fprintf(stderr, "bench_cauchy_velocity: unknown argument '%s' (use N ..., --repeats K, --json)\n", argv[i]);
+      return 2;
+    }
+  }
+  if (sizes.empty()) sizes = {1000, 3000, 10000, 30000};
+  const Contour body = circleSection(kR, 0, 256);
+  const SectionFlow flow(&body, spec());
+  const Eigen::VectorXd phi = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(flow.surfaceSize()));
+  // Four solutions as in the predictor: a rolling-swaying flow and three rigid-mode-like ones.
+  std::vector<std::vector<cplx>> f = {flow.solveBoundary(phi, Vec3d(0.1, 0.05, 1.0)), flow.solveBoundary(phi, Vec3d(1, 0, 0)),
+                                      flow.solveBoundary(phi, Vec3d(0, 1, 0)), flow.solveBoundary(phi, Vec3d(0, 0, 1))};
+  const std::vector<const std::vector<cplx>*> all = {&f[0], &f[1], &f[2], &f[3]};
+  const CauchySolver& s = flow.solver();
+  if (!json) std::printf("elements %zu; CPU s per call, best of %d\n%8s %12s %12s %12s %10s\n", flow.domain().size(), repeats, "points",
+                         "1 solution", "4 solutions", "rel L2 err", "us/pt (4)");
+  std::string out = "[";
+  for (std::size_t n : sizes) {
+    const auto p = seededPoints(n, 7);
+    double t1 = 1e300, t4 = 1e300;
+    std::vector<cplx> w1;
+    std::vector<std::vector<cplx>> w4;
+    for (int r = 0; r < repeats; ++r) {
+      double t0 = cpuSeconds();
+      w1 = s.velocityAt(f[0], p, 1e-6);
+      t1 = std::min(t1, cpuSeconds() - t0);
+      t0 = cpuSeconds();
+      w4 = s.velocityAt(all, p, 1e-6);
+      t4 = std::min(t4, cpuSeconds() - t0);
+    }
+    // The element sums at up to 3000 of the points (the error estimate; every point above that).
+    const std::size_t m = std::min<std::size_t>(n, 3000);
+    std::vector<cplx> ref(m), got(m);
+    double err = 0;
+    for (std::size_t r = 0; r < 4; ++r) {
+      for (std::size_t i = 0; i < m; ++i) ref[i] = s.velocityAt(f[r], p[i]), got[i] = w4[r][i];
+      err = std::max(err, relL2(got, ref));
+    }
+    for (std::size_t i = 0; i < m; ++i)
+      if (w1[i] != w4[0][i]) {
+        std::fprintf(stderr, "bench_cauchy_velocity: one and four solutions differ at point %zu\n", i);
+        return 1;
+      }
+    if (json) {
+      char line[200];
+      std::snprintf(line, sizeof line, "%s{\"points\":%zu,\"seconds_1\":%.6g,\"seconds_4\":%.6g,\"rel_l2_error\":%.3g}",
+                    out.size() > 1 ? "," : "", n, t1, t4, err);
+      out += line;
+    } else {
+      std::printf("%8zu %12.5f %12.5f %12.2e %10.3f\n", n, t1, t4, err, 1e6 * t4 / static_cast<double>(n));
+    }
+  }
+  if (json) std::printf("%s]\n", out.c_str());
+  return 0;
+}
