@@ -1,8 +1,10 @@
 // The boundary's Cauchy integral at a station's blobs (issue 5): CauchySolver::velocityAt by the
 // element treecode at tolerance 1e-6, for one solution and for four at the same points (the
 // predictor's call: the flow and the three modes), against the element sums point by point
-// (tol = 0) for the error. CPU seconds of the one thread, best of k.
-//   bench_cauchy_velocity [N ...] [--repeats K] [--json]     (default N: 1000 3000 10000 30000)
+// (tol = 0) for the error; and the blobs' potential at the boundary nodes (fast::blobPotential, the
+// treecode at 1e-6 against its direct sum), the other per-step sum whose targets are few.
+// CPU seconds of the one thread, best of k.
+//   bench_cauchy_velocity [N ...] [--repeats K] [--velocity-only | --potential-only] [--json]     (default N: 1000 3000 10000 30000)
 // Section: bench_station_step's half-immersed circle R = 0.14 m (80 body panels, the default hull's
 // station size, and its free surface), the points seeded as its blobs: 40 % in a boundary layer
 // within 4 cores (0.004 m) of the wall, 60 % in a wake disc of 4 R, all 3.5 cores below the surface.
@@ -16,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/fast/potential.hpp"
 #include "solver/section/section_flow.hpp"
 #include "solver/section/shapes2d.hpp"
 
@@ -70,13 +73,15 @@ double relL2(const std::vector<cplx>& a, const std::vector<cplx>& b) {
 int main(int argc, char** argv) {
   std::vector<std::size_t> sizes;
   int repeats = 5;
-  bool json = false;
+  bool json = false, velocity = true, potential = true;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--json") == 0) json = true;
+    else if (std::strcmp(argv[i], "--velocity-only") == 0) potential = false;
+    else if (std::strcmp(argv[i], "--potential-only") == 0) velocity = false;
     else if (std::strcmp(argv[i], "--repeats") == 0 && i + 1 < argc) repeats = std::max(1, std::atoi(argv[++i]));
     else if (argv[i][0] >= '0' && argv[i][0] <= '9') sizes.push_back(std::stoul(argv[i]));
     else {
-      std::fprintf(stderr, "bench_cauchy_velocity: unknown argument '%s' (use N ..., --repeats K, --json)\n", argv[i]);
+      std::fprintf(stderr, "bench_cauchy_velocity: unknown argument '%s' (use N ..., --repeats K, --velocity-only, --potential-only, --json)\n", argv[i]);
       return 2;
     }
   }
@@ -92,7 +97,7 @@ int main(int argc, char** argv) {
   if (!json) std::printf("elements %zu; CPU s per call, best of %d\n%8s %12s %12s %12s %10s\n", flow.domain().size(), repeats, "points",
                          "1 solution", "4 solutions", "rel L2 err", "us/pt (4)");
   std::string out = "[";
-  for (std::size_t n : sizes) {
+  for (std::size_t n : velocity ? sizes : std::vector<std::size_t>{}) {
     const auto p = seededPoints(n, 7);
     double t1 = 1e300, t4 = 1e300;
     std::vector<cplx> w1;
@@ -127,6 +132,39 @@ int main(int argc, char** argv) {
       std::printf("%8zu %12.5f %12.5f %12.2e %10.3f\n", n, t1, t4, err, 1e6 * t4 / static_cast<double>(n));
     }
   }
-  if (json) std::printf("%s]\n", out.c_str());
+  // The blobs' potential f = phi + i psi at the boundary's nodes (each blob paired with a counter-vortex
+  // at the section's centre, Gaussian core 0.004 m), seeded circulations.
+  const std::vector<cplx>& nodes = flow.domain().z;
+  if (!json) std::printf("blob potential at the %zu boundary nodes\n%8s %12s %12s\n", nodes.size(), "blobs", "tol 1e-6 (s)", "rel L2 err");
+  out += json ? "],\"potential\":[" : "";
+  bool first = true;
+  for (std::size_t n : potential ? sizes : std::vector<std::size_t>{}) {
+    const auto zb = seededPoints(n, 11);
+    std::mt19937_64 rng(13);
+    std::uniform_real_distribution<double> gd(-1e-4, 1e-4);
+    std::vector<double> gam(n);
+    for (double& v : gam) v = gd(rng);
+    std::vector<cplx> fp, fd;
+    double t = 1e300;
+    for (int r = 0; r < repeats; ++r) {
+      const double t0 = cpuSeconds();
+      fast::blobPotential(zb, gam, kCore, cplx(0, -0.07), nodes, fp, 1e-6);
+      t = std::min(t, cpuSeconds() - t0);
+    }
+    double err = -1;
+    if (n <= 3000) {
+      fast::blobPotential(zb, gam, kCore, cplx(0, -0.07), nodes, fd, 0);
+      err = relL2(fp, fd);
+    }
+    if (json) {
+      char line[160];
+      std::snprintf(line, sizeof line, "%s{\"blobs\":%zu,\"seconds\":%.6g,\"rel_l2_error\":%.3g}", first ? "" : ",", n, t, err);
+      out += line;
+    } else {
+      std::printf("%8zu %12.5f %12.2e\n", n, t, err);
+    }
+    first = false;
+  }
+  if (json) std::printf("{\"velocity\":%s]}\n", out.c_str());
   return 0;
 }

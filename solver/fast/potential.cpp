@@ -128,6 +128,56 @@ inline void pairPotential(cplx zi, cplx zj, cplx c, double d2, double g, double&
 }
 }  // namespace
 
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define SSFSRVM_POT_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define SSFSRVM_POT_CLONES
+#endif
+
+// The far cells of one target (lanes: the cells; moments A_k / k, cell-major with stride P, real and
+// imaginary parts apart): s = sum_{k >= 1} (A_k / k) t^k, t = h / (z - c_S), by Horner over k with the
+// cells inside (a loop of gathers the compiler vectorises). (tr, ti) hold t and are overwritten.
+SSFSRVM_POT_CLONES void farSeriesOverCells(const double* __restrict ar, const double* __restrict ai, std::size_t P, int p,
+                                           const std::int32_t* __restrict ids, std::size_t nf, const double* __restrict tr,
+                                           const double* __restrict ti, double* __restrict sr, double* __restrict si) {
+#pragma omp simd
+  for (std::size_t c = 0; c < nf; ++c) sr[c] = 0, si[c] = 0;
+  for (int k = p - 1; k >= 1; --k) {
+    const auto kk = static_cast<std::size_t>(k);
+#pragma omp simd
+    for (std::size_t c = 0; c < nf; ++c) {
+      const std::size_t o = static_cast<std::size_t>(ids[c]) * P + kk;
+      const double u = sr[c] + ar[o], v = si[c] + ai[o];
+      sr[c] = u * tr[c] - v * ti[c], si[c] = u * ti[c] + v * tr[c];
+    }
+  }
+}
+
+// The near blobs' exact kernel at one target, summed: phi += g arg, psi -= g (ln r + E1 / 2), with
+// ln r + E1(x) / 2 = (ln delta^2 - gamma + Ein(x)) / 2 below x_cut (Ein from its table) and ln r above.
+SSFSRVM_POT_CLONES void nearBlobSum(const double* __restrict gj, const double* __restrict r2s, const double* __restrict args,
+                                    const double* __restrict logs_r2, std::size_t nn, double inv_d2, double x_cut,
+                                    double log_core, const double* __restrict table, double& phi_out, double& psi_out,
+                                    double& g_out) {
+  double phi = 0, psi = 0, gn = 0;
+#pragma omp simd reduction(+ : phi, psi, gn)
+  for (std::size_t e = 0; e < nn; ++e) {
+    const double x = r2s[e] * inv_d2;
+    // Ein's cell (x < x_cut <= kEinMax where it is used; clamped so that far pairs index the table safely).
+    const double u = std::min(x, x_cut) * kEinPerUnit;
+    const int cell = std::min(static_cast<int>(u), kEinCells - 1);
+    const double t = 2 * (u - cell) - 1;
+    const double* a = table + static_cast<std::size_t>(cell) * kEinCoeffs;
+    double ein_x = a[kEinDegree];
+    for (int k = kEinDegree - 1; k >= 0; --k) ein_x = ein_x * t + a[k];
+    const double lr = x < x_cut ? 0.5 * (log_core + ein_x) : 0.5 * logs_r2[e];
+    phi += gj[e] * args[e];
+    psi -= gj[e] * lr;
+    gn += gj[e];
+  }
+  phi_out += phi, psi_out += psi, g_out += gn;
+}
+
 void blobPotential(const std::vector<cplx>& zb, const std::vector<double>& g, double core, cplx c,
                    const std::vector<cplx>& z, std::vector<cplx>& f, double tol) {
   if (g.size() != zb.size()) throw std::invalid_argument("blobPotential: positions and circulations differ in size");
@@ -146,7 +196,13 @@ void blobPotential(const std::vector<cplx>& zb, const std::vector<double>& g, do
   const int p = treecodeOrder(tol, kTheta);
   const auto P = static_cast<std::size_t>(p);
   std::vector<cplx> A;
-  tree.moments(p, [&](std::uint32_t j, cplx cc, double h, cplx* a) { addPointMoments(g[j], zb[j], cc, h, p, a); }, A);
+  const auto& order = tree.order();
+  tree.pointMoments(
+      p,
+      [&](const SourceTree::Cell& cl, SourceTree::PointCharges& pc) {
+        for (std::uint32_t k = cl.b; k < cl.e; ++k) pc.add(zb[order[k]], g[order[k]]);
+      },
+      A);
   // Beyond reach the E1 term is below e^-x / x < tol / 7.
   const double reach = core * std::sqrt(std::log(1.0 / std::min(tol, 0.1)) + 2.0);
   // Near pairs beyond x_cut = |z - z_j|^2 / delta^2 drop the E1 term as the far cells do.
@@ -155,12 +211,23 @@ void blobPotential(const std::vector<cplx>& zb, const std::vector<double>& g, do
   const double* ein_table = einTable().data();
   // ln r + E1(x) / 2 = (ln delta^2 - gamma + Ein(x)) / 2 below x_cut; Ein(0) = 0 is the x -> 0 limit.
   const double log_core = std::log(d2) - std::numbers::egamma;
+  // The moments as A_k / k in real and imaginary parts (the far series' coefficients), A_0 real.
+  std::vector<double> a_re(A.size()), a_im(A.size());
+  for (std::size_t i = 0; i < A.size(); ++i) {
+    const double kk = static_cast<double>(std::max<std::size_t>(i % P, 1));
+    a_re[i] = A[i].real() / kk, a_im[i] = A[i].imag() / kk;
+  }
+  // The branch test below in cosines: |arg w| < pi - 1e-3 - asin(s) with s = r / dist <= kTheta, i.e.
+  // Re w > -|w| cos(1e-3 + asin s) = -|w| (cos(1e-3) sqrt(1 - s^2) - sin(1e-3) s): no atan2, no asin.
+  const double cos_margin = std::cos(1e-3), sin_margin = std::sin(1e-3);
   std::vector<std::uint32_t> near;
-  std::vector<double> dre, dim, r2s, args, logs_r2;
+  std::vector<std::int32_t> far;
+  std::vector<double> dre, dim, r2s, args, logs_r2, gj, tr, ti, fr, fi, fre, fim, fratio, fargs, flogs;
   for (std::size_t i = 0; i < z.size(); ++i) {
     const cplx zi = z[i], zc = zi - c, zc_conj = std::conj(zc);
+    const double zc_abs = std::abs(zc);
     double phi = 0, psi = 0, g_near = 0;
-    near.clear();
+    near.clear(), far.clear();
     tree.visit(
         [&](const SourceTree::Cell& cl) {
           const double n2 = std::norm(zi - cl.c);
@@ -169,34 +236,48 @@ void blobPotential(const std::vector<cplx>& zb, const std::vector<double>& g, do
           if (dist - cl.r < reach) return false;
           // arg((z - z_j)/(z - c)) = arg((z - c_S)/(z - c)) + arg(1 - (z_j - c_S)/(z - c_S)) without a
           // 2 pi jump when the sum stays inside (-pi, pi); the second term is below asin(r / dist).
-          return std::abs(std::arg((zi - cl.c) * zc_conj)) + std::asin(cl.r / dist) < kPi - 1e-3;
+          const cplx w = (zi - cl.c) * zc_conj;
+          const double sr = cl.r / dist;
+          return w.real() > -dist * zc_abs * (cos_margin * std::sqrt(1 - sr * sr) - sin_margin * sr);
         },
-        [&](std::int32_t id) {
-          const auto& cl = cells[static_cast<std::size_t>(id)];
-          const cplx* a = &A[static_cast<std::size_t>(id) * P];
-          const cplx L = a[0].real() * std::log((zi - cl.c) / zc) + farLogSeries(a, p, zi - cl.c, cl.h);
-          phi += L.imag();
-          psi -= L.real();
-        },
-        [&](std::uint32_t j) { near.push_back(j); });
+        [&](std::int32_t id) { far.push_back(id); }, [&](std::uint32_t j) { near.push_back(j); });
+    // The far cells: A_0 ln((z - c_S)/(z - c)) (ln|.|^2 / 2 and the arg over all cells at once,
+    // vector_math.hpp) and the series, phi the imaginary part, -psi the real part.
+    const std::size_t nf = far.size();
+    tr.resize(nf), ti.resize(nf), fr.resize(nf), fi.resize(nf), fre.resize(nf), fim.resize(nf), fratio.resize(nf),
+        fargs.resize(nf), flogs.resize(nf);
+    const double zc2 = std::norm(zc);
+    for (std::size_t e = 0; e < nf; ++e) {
+      const auto& cl = cells[static_cast<std::size_t>(far[e])];
+      const double dx = zi.real() - cl.c.real(), dy = zi.imag() - cl.c.imag(), n2 = dx * dx + dy * dy, inv = cl.h / n2;
+      tr[e] = dx * inv, ti[e] = -dy * inv;
+      fratio[e] = n2 / zc2;
+      fre[e] = dx * zc.real() + dy * zc.imag(), fim[e] = dy * zc.real() - dx * zc.imag();  // (z - c_S) conj(z - c)
+    }
+    if (nf > 0) {
+      farSeriesOverCells(a_re.data(), a_im.data(), P, p, far.data(), nf, tr.data(), ti.data(), fr.data(), fi.data());
+      logs(fratio.data(), flogs.data(), nf);
+      atan2s(fim.data(), fre.data(), fargs.data(), nf);
+      for (std::size_t e = 0; e < nf; ++e) {
+        const double a0 = a_re[static_cast<std::size_t>(far[e]) * P];
+        phi += a0 * fargs[e] - fi[e];
+        psi -= a0 * 0.5 * flogs[e] - fr[e];
+      }
+    }
     // The near blobs' exact kernel, the args and logs over all of them at once (vector_math.hpp):
     // arg(d / (z - c)) as arg(d conj(z - c)), ln|z - c| once per target (below).
     const std::size_t nn = near.size();
-    dre.resize(nn), dim.resize(nn), r2s.resize(nn), args.resize(nn), logs_r2.resize(nn);
+    dre.resize(nn), dim.resize(nn), r2s.resize(nn), args.resize(nn), logs_r2.resize(nn), gj.resize(nn);
     for (std::size_t e = 0; e < nn; ++e) {
-      const cplx d = zi - zb[near[e]], dd = d * zc_conj;
-      dre[e] = dd.real(), dim[e] = dd.imag(), r2s[e] = std::norm(d);
+      const cplx zj = zb[near[e]];
+      const double dx = zi.real() - zj.real(), dy = zi.imag() - zj.imag();
+      dre[e] = dx * zc.real() + dy * zc.imag(), dim[e] = dy * zc.real() - dx * zc.imag(), r2s[e] = dx * dx + dy * dy;
+      gj[e] = g[near[e]];
     }
     atan2s(dim.data(), dre.data(), args.data(), nn);
     logs(r2s.data(), logs_r2.data(), nn);
-    for (std::size_t e = 0; e < nn; ++e) {
-      const double gj = g[near[e]], x = r2s[e] / d2;
-      const double lr = x < x_cut ? 0.5 * (log_core + einFromTable(ein_table, x)) : 0.5 * logs_r2[e];
-      phi += gj * args[e];
-      psi -= gj * lr;
-      g_near += gj;
-    }
-    psi += g_near * std::log(std::abs(zc));
+    nearBlobSum(gj.data(), r2s.data(), args.data(), logs_r2.data(), nn, 1.0 / d2, x_cut, log_core, ein_table, phi, psi, g_near);
+    psi += g_near * std::log(zc_abs);
     f[i] = {phi / (2 * kPi), psi / (2 * kPi)};
   }
 }
@@ -220,7 +301,13 @@ void cauchySum(const std::vector<cplx>& zs, const std::vector<cplx>& q, const st
   const int p = treecodeOrder(tol, kTheta);
   const auto P = static_cast<std::size_t>(p);
   std::vector<cplx> A;
-  tree.moments(p, [&](std::uint32_t j, cplx cc, double h, cplx* a) { addPointMoments(q[j], zs[j], cc, h, p, a); }, A);
+  const auto& order = tree.order();
+  tree.pointMoments(
+      p,
+      [&](const SourceTree::Cell& cl, SourceTree::PointCharges& pc) {
+        for (std::uint32_t k = cl.b; k < cl.e; ++k) pc.add(zs[order[k]], q[order[k]]);
+      },
+      A);
   const auto& cells = tree.cells();
   for (std::size_t i = 0; i < z.size(); ++i) {
     const cplx zi = z[i];

@@ -4,9 +4,16 @@
 #include <cmath>
 #include <stdexcept>
 
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define SSFSRVM_TREE_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define SSFSRVM_TREE_CLONES
+#endif
+
 namespace ssfsrvm::fast {
 
 namespace {
+using cplx = std::complex<double>;
 constexpr int kMaxDepth = 40;  // below this a leaf keeps what it has (coincident sources)
 }
 
@@ -31,10 +38,12 @@ SourceTree::SourceTree(const std::vector<cplx>& z, const std::vector<double>& ex
   root.b = 0;
   root.e = static_cast<std::uint32_t>(z.size());
   cells_.push_back(root);
-  build(0, 0, z, extent);
+  std::vector<std::uint32_t> scratch(2 * z.size());  // quadrant codes, then the sorted order
+  build(0, 0, z, extent, scratch);
 }
 
-void SourceTree::build(std::int32_t id, int depth, const std::vector<cplx>& z, const std::vector<double>& extent) {
+void SourceTree::build(std::int32_t id, int depth, const std::vector<cplx>& z, const std::vector<double>& extent,
+                       std::vector<std::uint32_t>& scratch) {
   if (static_cast<int>(levels_.size()) <= depth) levels_.resize(static_cast<std::size_t>(depth) + 1);
   levels_[static_cast<std::size_t>(depth)].push_back(id);
   Cell cl = cells_[static_cast<std::size_t>(id)];
@@ -45,15 +54,23 @@ void SourceTree::build(std::int32_t id, int depth, const std::vector<cplx>& z, c
   }
   cells_[static_cast<std::size_t>(id)].r = r;
   if (cl.e - cl.b <= static_cast<std::uint32_t>(leaf_) || depth >= kMaxDepth) return;
-  // Quadrants by stable partitions (x then y), so the order is a function of the positions.
-  auto* first = order_.data() + cl.b;
-  auto* last = order_.data() + cl.e;
-  auto* mid = std::stable_partition(first, last, [&](std::uint32_t j) { return z[j].real() < cl.c.real(); });
-  auto* lo = std::stable_partition(first, mid, [&](std::uint32_t j) { return z[j].imag() < cl.c.imag(); });
-  auto* hi = std::stable_partition(mid, last, [&](std::uint32_t j) { return z[j].imag() < cl.c.imag(); });
-  const std::uint32_t bounds[5] = {cl.b, static_cast<std::uint32_t>(lo - order_.data()),
-                                   static_cast<std::uint32_t>(mid - order_.data()),
-                                   static_cast<std::uint32_t>(hi - order_.data()), cl.e};
+  // Quadrants (x < c first, then y < c within each half) by a stable counting sort, so the order is a
+  // function of the positions (the order stable partitions by x then y give).
+  std::uint32_t count[4] = {0, 0, 0, 0};
+  for (std::uint32_t k = cl.b; k < cl.e; ++k) {
+    const std::uint32_t j = order_[k];
+    const std::uint32_t quad = (z[j].real() < cl.c.real() ? 0u : 2u) + (z[j].imag() < cl.c.imag() ? 0u : 1u);
+    scratch[k] = quad;
+    ++count[quad];
+  }
+  std::uint32_t bounds[5] = {cl.b, 0, 0, 0, cl.e};
+  for (int k = 1; k < 4; ++k) bounds[k] = bounds[k - 1] + count[k - 1];
+  {
+    std::uint32_t next[4] = {bounds[0], bounds[1], bounds[2], bounds[3]};
+    std::uint32_t* sorted = scratch.data() + z.size();
+    for (std::uint32_t k = cl.b; k < cl.e; ++k) sorted[next[scratch[k]]++] = order_[k];
+    std::copy(sorted + cl.b, sorted + cl.e, order_.begin() + cl.b);
+  }
   const double q = 0.5 * cl.h;
   const cplx centres[4] = {cl.c + cplx(-q, -q), cl.c + cplx(-q, q), cl.c + cplx(q, -q), cl.c + cplx(q, q)};
   const auto first_child = static_cast<std::int32_t>(cells_.size());
@@ -70,7 +87,87 @@ void SourceTree::build(std::int32_t id, int depth, const std::vector<cplx>& z, c
   }
   cells_[static_cast<std::size_t>(id)].child = first_child;
   cells_[static_cast<std::size_t>(id)].children = n;
-  for (std::int32_t k = 0; k < n; ++k) build(first_child + k, depth + 1, z, extent);
+  for (std::int32_t k = 0; k < n; ++k) build(first_child + k, depth + 1, z, extent, scratch);
+}
+
+void SourceTree::shiftUp(int p, std::vector<cplx>& out) const {
+  const auto P = static_cast<std::size_t>(p);
+  // Binomials C(l, k) for the shift.
+  std::vector<double> C(P * P, 0.0);
+  for (std::size_t l = 0; l < P; ++l) {
+    C[l * P] = 1;
+    for (std::size_t k = 1; k <= l; ++k) C[l * P + k] = C[(l - 1) * P + k - 1] + (k < l ? C[(l - 1) * P + k] : 0.0);
+  }
+  for (std::size_t lv = levels_.size(); lv-- > 0;) {
+    for (std::int32_t id : levels_[lv]) {
+      const Cell& cl = cells_[static_cast<std::size_t>(id)];
+      if (cl.child < 0) continue;
+      for (std::int32_t ch = cl.child; ch < cl.child + cl.children; ++ch) {
+        const Cell& cc = cells_[static_cast<std::size_t>(ch)];
+        shiftMoments(C.data(), p, &out[static_cast<std::size_t>(ch) * P], cc.c, cc.h, cl.c, cl.h,
+                     &out[static_cast<std::size_t>(id) * P]);
+      }
+    }
+  }
+}
+
+namespace {
+constexpr int kMaxTerms = 64;
+}
+
+SSFSRVM_TREE_CLONES void addPointMomentsMany(const double* x, const double* y, const double* q_re, const double* q_im,
+                                             std::size_t n, cplx c, double h, int p, cplx* A) {
+  constexpr std::size_t kChunk = 64;
+  alignas(64) double wr[kChunk], wi[kChunk], pr[kChunk], pi[kChunk];
+  const double cx = c.real(), cy = c.imag(), inv_h = 1.0 / h;
+  for (std::size_t b = 0; b < n; b += kChunk) {
+    const std::size_t m = std::min(kChunk, n - b);
+#pragma omp simd
+    for (std::size_t j = 0; j < m; ++j) {
+      wr[j] = (x[b + j] - cx) * inv_h, wi[j] = (y[b + j] - cy) * inv_h;
+      pr[j] = q_re[b + j], pi[j] = q_im[b + j];
+    }
+    for (int k = 0; k < p; ++k) {
+      double sr = 0, si = 0;
+#pragma omp simd reduction(+ : sr, si)
+      for (std::size_t j = 0; j < m; ++j) {
+        sr += pr[j], si += pi[j];
+        const double r = pr[j] * wr[j] - pi[j] * wi[j];
+        pi[j] = pr[j] * wi[j] + pi[j] * wr[j];
+        pr[j] = r;
+      }
+      A[k] += cplx(sr, si);
+    }
+  }
+}
+
+SSFSRVM_TREE_CLONES void shiftMoments(const double* C, int p, const cplx* A1, cplx c1, double h1, cplx c0, double h0,
+                                      cplx* A0) {
+  // a_k = A1_k (h1 / h0)^k and d^m, d = (c1 - c0) / h0, in real and imaginary parts; then the
+  // triangular sum with l outside (vectorised over k).
+  alignas(64) double ar[kMaxTerms], ai[kMaxTerms], dr[kMaxTerms], di[kMaxTerms];
+  const cplx d = (c1 - c0) / h0;
+  const double ratio = h1 / h0;
+  double sc = 1, pr = 1, pim = 0;
+  for (int k = 0; k < p; ++k) {
+    ar[k] = A1[k].real() * sc, ai[k] = A1[k].imag() * sc;
+    dr[k] = pr, di[k] = pim;
+    sc *= ratio;
+    const double r = pr * d.real() - pim * d.imag();
+    pim = pr * d.imag() + pim * d.real();
+    pr = r;
+  }
+  for (int l = 0; l < p; ++l) {
+    const double* row = C + static_cast<std::size_t>(l) * static_cast<std::size_t>(p);
+    double sr = 0, si = 0;
+#pragma omp simd reduction(+ : sr, si)
+    for (int k = 0; k <= l; ++k) {
+      const double er = dr[l - k], ei = di[l - k];
+      sr += row[k] * (ar[k] * er - ai[k] * ei);
+      si += row[k] * (ar[k] * ei + ai[k] * er);
+    }
+    A0[l] += cplx(sr, si);
+  }
 }
 
 }  // namespace ssfsrvm::fast

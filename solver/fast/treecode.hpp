@@ -46,6 +46,15 @@ public:
   // of source j about c (scale h) into A[0..p); parents by the exact shift of their children's.
   template <class LeafMoments>
   void moments(int p, LeafMoments&& leaf, std::vector<cplx>& out) const;
+  // The same with the leaves' moments from point charges: points(cell, PointCharges&) fills the
+  // charges of a leaf's sources (any number per source), summed by addPointMomentsMany.
+  struct PointCharges {
+    std::vector<double> x, y, q_re, q_im;
+    void clear() { x.clear(), y.clear(), q_re.clear(), q_im.clear(); }
+    void add(cplx z, cplx q) { x.push_back(z.real()), y.push_back(z.imag()), q_re.push_back(q.real()), q_im.push_back(q.imag()); }
+  };
+  template <class LeafPoints>
+  void pointMoments(int p, LeafPoints&& points, std::vector<cplx>& out) const;
 
   // One target's traversal from the root: accept(cell) true -> far(cell index); else a leaf's
   // sources go to near(j) one by one, an inner cell's children are visited. Order fixed by the tree.
@@ -69,7 +78,9 @@ public:
   }
 
 private:
-  void build(std::int32_t id, int depth, const std::vector<cplx>& z, const std::vector<double>& extent);
+  void build(std::int32_t id, int depth, const std::vector<cplx>& z, const std::vector<double>& extent,
+             std::vector<std::uint32_t>& scratch);
+  void shiftUp(int p, std::vector<cplx>& out) const;  // parents' moments from their children's (M2M)
   std::vector<Cell> cells_;
   std::vector<std::uint32_t> order_;
   int leaf_ = 32;
@@ -98,6 +109,17 @@ inline std::complex<double> farLogSeries(const std::complex<double>* A, int p, s
   return -s;
 }
 
+// Adds the moments of n point charges q_j at zeta_j = x_j + i y_j about c (scale h) to A[0..p),
+// in real arithmetic vectorised over the charges (treecode.cpp); the sum over j is in lanes, so its
+// round-off differs from addPointMoments' one by one.
+void addPointMomentsMany(const double* x, const double* y, const double* q_re, const double* q_im, std::size_t n,
+                         std::complex<double> c, double h, int p, std::complex<double>* A);
+
+// The moments of a cell about c0 (scale h0) from a child's about c1 (scale h1), added into A0[0..p):
+// A0_l += sum_{k <= l} C(l, k) A1_k (h1 / h0)^k ((c1 - c0) / h0)^(l - k), C the binomials C[l * p + k].
+void shiftMoments(const double* C, int p, const std::complex<double>* A1, std::complex<double> c1, double h1,
+                  std::complex<double> c0, double h0, std::complex<double>* A0);
+
 // Adds the moments of a charge q at zeta about c (scale h) to A[0..p).
 inline void addPointMoments(std::complex<double> q, std::complex<double> zeta, std::complex<double> c, double h, int p,
                             std::complex<double>* A) {
@@ -110,42 +132,27 @@ template <class LeafMoments>
 void SourceTree::moments(int p, LeafMoments&& leaf, std::vector<cplx>& out) const {
   const auto P = static_cast<std::size_t>(p);
   out.assign(cells_.size() * P, cplx(0));
-  // Binomials C(l, k) for the shift.
-  std::vector<double> C(P * P, 0.0);
-  for (std::size_t l = 0; l < P; ++l) {
-    C[l * P] = 1;
-    for (std::size_t k = 1; k <= l; ++k) C[l * P + k] = C[(l - 1) * P + k - 1] + (k < l ? C[(l - 1) * P + k] : 0.0);
+  for (const Cell& cl : cells_) {
+    if (cl.child >= 0) continue;
+    cplx* A = &out[static_cast<std::size_t>(&cl - cells_.data()) * P];
+    for (std::uint32_t k = cl.b; k < cl.e; ++k) leaf(order_[k], cl.c, cl.h, A);
   }
-  std::array<cplx, 64> a{}, dp{};
-  for (std::size_t lv = levels_.size(); lv-- > 0;) {
-    for (std::int32_t id : levels_[lv]) {
-      const Cell& cl = cells_[static_cast<std::size_t>(id)];
-      cplx* A = &out[static_cast<std::size_t>(id) * P];
-      if (cl.child < 0) {
-        for (std::uint32_t k = cl.b; k < cl.e; ++k) leaf(order_[k], cl.c, cl.h, A);
-        continue;
-      }
-      // A0_l = sum_{k <= l} C(l, k) A1_k (h1 / h0)^k ((c1 - c0) / h0)^(l - k)
-      for (std::int32_t ch = cl.child; ch < cl.child + cl.children; ++ch) {
-        const Cell& cc = cells_[static_cast<std::size_t>(ch)];
-        const cplx* B = &out[static_cast<std::size_t>(ch) * P];
-        const cplx d = (cc.c - cl.c) / cl.h;
-        const double ratio = cc.h / cl.h;
-        double sc = 1;
-        dp[0] = 1;
-        for (std::size_t k = 0; k < P; ++k) {
-          a[k] = B[k] * sc;
-          sc *= ratio;
-          if (k > 0) dp[k] = dp[k - 1] * d;
-        }
-        for (std::size_t l = 0; l < P; ++l) {
-          cplx s = 0;
-          for (std::size_t k = 0; k <= l; ++k) s += C[l * P + k] * a[k] * dp[l - k];
-          A[l] += s;
-        }
-      }
-    }
+  shiftUp(p, out);
+}
+
+template <class LeafPoints>
+void SourceTree::pointMoments(int p, LeafPoints&& points, std::vector<cplx>& out) const {
+  const auto P = static_cast<std::size_t>(p);
+  out.assign(cells_.size() * P, cplx(0));
+  PointCharges pc;
+  for (const Cell& cl : cells_) {
+    if (cl.child >= 0) continue;
+    pc.clear();
+    points(cl, pc);
+    addPointMomentsMany(pc.x.data(), pc.y.data(), pc.q_re.data(), pc.q_im.data(), pc.x.size(), cl.c, cl.h, p,
+                        &out[static_cast<std::size_t>(&cl - cells_.data()) * P]);
   }
+  shiftUp(p, out);
 }
 
 }  // namespace ssfsrvm::fast

@@ -318,12 +318,14 @@ std::vector<std::vector<cplx>> CauchySolver::velocityAt(const std::vector<const 
         kr[a] = (f[b] - f[a]) / (z[b] - z[a]);
         k_re[r][a] = kr[a].real(), k_im[r][a] = kr[a].imag();
       }
-      elements_.moments(
+      const auto& order = elements_.order();
+      elements_.pointMoments(
           p,
-          [&](std::uint32_t a, cplx c, double h, cplx* m) {
-            const std::size_t b = (a + 1) % n;
-            fast::addPointMoments(kr[a], z[b], c, h, p, m);
-            fast::addPointMoments(-kr[a], z[a], c, h, p, m);
+          [&](const fast::SourceTree::Cell& cl, fast::SourceTree::PointCharges& pc) {
+            for (std::uint32_t i = cl.b; i < cl.e; ++i) {
+              const std::uint32_t a = order[i];
+              pc.add(z[(a + 1) % n], kr[a]), pc.add(z[a], -kr[a]);
+            }
           },
           A);
       a_re[r].resize(A.size()), a_im[r].resize(A.size());
