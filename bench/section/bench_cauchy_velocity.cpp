@@ -132,6 +132,29 @@ int main(int argc, char** argv) {
       std::printf("%8zu %12.5f %12.5f %12.2e %10.3f\n", n, t1, t4, err, 1e6 * t4 / static_cast<double>(n));
     }
   }
+  // The boundary solve through the LU (a fresh solver's first solves) and through the map -A^-1 B that
+  // the kSolvesBeforeMap-th solve forms (CauchySolver::solve), and the forming solve itself.
+  if (!json) {
+    const CauchySolver fresh(flow.domain());
+    const std::size_t nn = flow.domain().size();
+    std::vector<double> pk(nn), sk(nn);
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> ud(-1, 1);
+    for (std::size_t i = 0; i < nn; ++i) pk[i] = ud(rng), sk[i] = ud(rng);
+    double t_lu = 1e300, t_form = 0, t_map = 1e300;
+    std::vector<cplx> x_lu, x_map;
+    for (int k = 1; k <= 2 * CauchySolver::kSolvesBeforeMap; ++k) {
+      const double t0 = cpuSeconds();
+      auto x = fresh.solve(pk, sk);
+      const double t = cpuSeconds() - t0;
+      if (k < CauchySolver::kSolvesBeforeMap) t_lu = std::min(t_lu, t), x_lu = std::move(x);
+      else if (k == CauchySolver::kSolvesBeforeMap) t_form = t;
+      else t_map = std::min(t_map, t), x_map = std::move(x);
+    }
+    std::printf("boundary solve, %d unknowns: LU %.3f ms, map %.3f ms (%.2fx), the forming solve %.1f ms (%.1f LU solves); "
+                "map against LU rel L2 %.1e\n",
+                fresh.unknowns(), 1e3 * t_lu, 1e3 * t_map, t_lu / t_map, 1e3 * t_form, t_form / t_lu, relL2(x_map, x_lu));
+  }
   // The blobs' potential f = phi + i psi at the boundary's nodes (each blob paired with a counter-vortex
   // at the section's centre, Gaussian core 0.004 m), seeded circulations.
   const std::vector<cplx>& nodes = flow.domain().z;

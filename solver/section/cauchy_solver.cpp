@@ -241,8 +241,18 @@ std::vector<cplx> CauchySolver::solve(const std::vector<double>& phi_known, cons
   Eigen::VectorXd v(static_cast<Eigen::Index>(known_.size()));
   for (std::size_t k = 0; k < known_.size(); ++k)
     v(static_cast<Eigen::Index>(k)) = known_[k].second ? psi_known[known_[k].first] : phi_known[known_[k].first];
-  const Eigen::VectorXd rhs = -(b_known_ * v);
-  const Eigen::VectorXd x = lu_.solve(rhs);
+  Eigen::VectorXd x;
+  if (has_map_.load(std::memory_order_acquire)) {
+    x.noalias() = map_ * v;
+  } else {
+    const Eigen::VectorXd rhs = -(b_known_ * v);
+    x = lu_.solve(rhs);
+    if (solves_.fetch_add(1, std::memory_order_relaxed) + 1 == kSolvesBeforeMap) {
+      const std::lock_guard<std::mutex> lock(map_mutex_);
+      map_ = -lu_.solve(b_known_);
+      has_map_.store(true, std::memory_order_release);
+    }
+  }
   const double c = col_c_ >= 0 ? x(col_c_) : 0.0;
   std::vector<cplx> f(n);
   for (std::size_t j = 0; j < n; ++j) {
