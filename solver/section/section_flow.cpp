@@ -168,6 +168,9 @@ Vec3d SectionFlow::surfaceRest(double t, const Eigen::VectorXd& eta, const Eigen
     const double pa = spec_.patch ? spec_.patch->at(surfaceY(i), t) : 0.0;
     pk[surf_[i]] = -spec_.g * eta(ii) - nu_[i] * phi(ii) - pa / spec_.rho;  // as evaluate()'s dphi
   }
+  // A deforming contour's normal acceleration is a flux of chi through the body (-rho oint X_k dV_n/dt).
+  if (body_psi_rate_.size() == n)
+    for (int b : d.body) sk[b] = body_psi_rate_[b];
   const auto ft = solver_->solve(pk, sk);
   std::vector<double> val(n);
   for (std::size_t i = 0; i < n; ++i) val[i] = ft[i].real();

@@ -55,9 +55,11 @@ public:
   std::array<std::vector<cplx>, 3> modeVelocity(const std::vector<cplx>& z, double tol = 0) const;
   // The surface part of the hydrodynamic rest force (no body acceleration, no external field):
   // rho oint chi N ds with chi harmonic, chi = dPhi/dt of the linear dynamic condition on the surface
-  // (-g eta - beach - patch / rho), no flux through body, walls and bottom. By Green's reciprocity with
-  // X_k it is -oint p_surface dX_k/dn over the calm surface: the pressure term of the vortex-force load.
-  // Without an external field it equals evaluate().rest.
+  // (-g eta - beach - patch / rho), no flux through walls and bottom, and through the body only the
+  // deforming contour's normal acceleration (setBodyStreamFunctionRate). By Green's reciprocity with
+  // X_k it is -oint p_surface dX_k/dn over the calm surface - rho oint_body X_k dV_n/dt: the pressure
+  // terms of the vortex-force load. Without an external field and the quadratic term it equals
+  // evaluate().rest.
   Vec3d surfaceRest(double t, const Eigen::VectorXd& eta, const Eigen::VectorXd& phi) const;
 
   // Free-surface nodes (intersections and wall corners included), the order of the state vectors.

@@ -12,6 +12,7 @@ ssfsrvm_add_gtest(test_solver_section
     test_mel_body.cpp
     test_station_model.cpp
     test_flow_station.cpp
+    test_section_flow.cpp
   LIBS ssfsrvm_solver)
 target_include_directories(test_solver_section PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 
