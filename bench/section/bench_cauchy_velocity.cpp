@@ -132,26 +132,31 @@ int main(int argc, char** argv) {
       std::printf("%8zu %12.5f %12.5f %12.2e %10.3f\n", n, t1, t4, err, 1e6 * t4 / static_cast<double>(n));
     }
   }
-  // The boundary solve through the LU (a fresh solver's first solves) and through the map -A^-1 B that
-  // the kSolvesBeforeMap-th solve forms (CauchySolver::solve), and the forming solve itself.
+  // The boundary solve through the LU and through the map -A^-1 B (CauchySolver::formKnownMap), and
+  // the forming of the map.
   if (!json) {
-    const CauchySolver fresh(flow.domain());
+    CauchySolver fresh(flow.domain());
     const std::size_t nn = flow.domain().size();
     std::vector<double> pk(nn), sk(nn);
     std::mt19937_64 rng(3);
     std::uniform_real_distribution<double> ud(-1, 1);
     for (std::size_t i = 0; i < nn; ++i) pk[i] = ud(rng), sk[i] = ud(rng);
-    double t_lu = 1e300, t_form = 0, t_map = 1e300;
+    double t_lu = 1e300, t_map = 1e300;
     std::vector<cplx> x_lu, x_map;
-    for (int k = 1; k <= 2 * CauchySolver::kSolvesBeforeMap; ++k) {
+    for (int k = 0; k < 50; ++k) {
       const double t0 = cpuSeconds();
-      auto x = fresh.solve(pk, sk);
-      const double t = cpuSeconds() - t0;
-      if (k < CauchySolver::kSolvesBeforeMap) t_lu = std::min(t_lu, t), x_lu = std::move(x);
-      else if (k == CauchySolver::kSolvesBeforeMap) t_form = t;
-      else t_map = std::min(t_map, t), x_map = std::move(x);
+      x_lu = fresh.solve(pk, sk);
+      t_lu = std::min(t_lu, cpuSeconds() - t0);
     }
-    std::printf("boundary solve, %d unknowns: LU %.3f ms, map %.3f ms (%.2fx), the forming solve %.1f ms (%.1f LU solves); "
+    const double t0 = cpuSeconds();
+    fresh.formKnownMap();
+    const double t_form = cpuSeconds() - t0;
+    for (int k = 0; k < 50; ++k) {
+      const double t1 = cpuSeconds();
+      x_map = fresh.solve(pk, sk);
+      t_map = std::min(t_map, cpuSeconds() - t1);
+    }
+    std::printf("boundary solve, %d unknowns: LU %.3f ms, map %.3f ms (%.2fx), forming the map %.1f ms (%.0f LU solves); "
                 "map against LU rel L2 %.1e\n",
                 fresh.unknowns(), 1e3 * t_lu, 1e3 * t_map, t_lu / t_map, 1e3 * t_form, t_form / t_lu, relL2(x_map, x_lu));
   }

@@ -242,16 +242,11 @@ std::vector<cplx> CauchySolver::solve(const std::vector<double>& phi_known, cons
   for (std::size_t k = 0; k < known_.size(); ++k)
     v(static_cast<Eigen::Index>(k)) = known_[k].second ? psi_known[known_[k].first] : phi_known[known_[k].first];
   Eigen::VectorXd x;
-  if (has_map_.load(std::memory_order_acquire)) {
+  if (map_.size() > 0) {
     x.noalias() = map_ * v;
   } else {
     const Eigen::VectorXd rhs = -(b_known_ * v);
     x = lu_.solve(rhs);
-    if (solves_.fetch_add(1, std::memory_order_relaxed) + 1 == kSolvesBeforeMap) {
-      const std::lock_guard<std::mutex> lock(map_mutex_);
-      map_ = -lu_.solve(b_known_);
-      has_map_.store(true, std::memory_order_release);
-    }
   }
   const double c = col_c_ >= 0 ? x(col_c_) : 0.0;
   std::vector<cplx> f(n);
@@ -262,6 +257,12 @@ std::vector<cplx> CauchySolver::solve(const std::vector<double>& phi_known, cons
     f[j] = cplx(phi, psi);
   }
   return f;
+}
+
+void CauchySolver::formKnownMap() {
+  if (map_.size() > 0) return;
+  map_ = -lu_.solve(b_known_);
+  b_known_ = Eigen::MatrixXd();
 }
 
 cplx CauchySolver::potentialAt(const std::vector<cplx>& f, cplx z0) const {

@@ -13,12 +13,11 @@
 // The matrix depends on the geometry only: it is factorised once (Eigen LU) and reused for every
 // right-hand side — the flow, the acceleration potential and the three mode problems of one step.
 // A solver that keeps being used (a station at zero speed: ~20 solves a step for thousands of steps)
-// forms the unknowns' map from the known values, -A^-1 B, after kSolvesBeforeMap solves: a solve is
-// then one matrix-vector product instead of a product and two triangular solves (the same solution
-// to round-off). Sections rebuilt every step (forward speed) never reach it and pay nothing.
+// may form the unknowns' map from the known values, -A^-1 B (formKnownMap): a solve is then one
+// matrix-vector product instead of a product and two triangular solves, the same solution to
+// round-off but not to the bit, so the owner decides (a checkpointed run must form it at the same
+// point of the run, e.g. right after construction).
 #include <Eigen/Dense>
-#include <atomic>
-#include <mutex>
 #include <utility>
 #include <vector>
 
@@ -56,11 +55,11 @@ public:
   // NumericalFault (common/error.hpp) when it is below kMinRcond: the solution would be round-off.
   double reciprocalCondition() const { return rcond_; }
   static constexpr double kMinRcond = 1e-12;
-  // Solves after which the map -A^-1 B is formed. Measured at 327 unknowns (bench_cauchy_velocity,
-  // 2026-12-14): a solve 0.056 ms through the LU, 0.026 ms through the map; forming it 7.1 ms, which
-  // the faster solves repay after ~240 solves (~12 steps of a viscous station).
-  static constexpr int kSolvesBeforeMap = 32;
-  bool hasKnownMap() const { return has_map_.load(std::memory_order_acquire); }
+  // Forms -A^-1 B; every later solve uses it. Measured at 327 unknowns (bench_cauchy_velocity,
+  // 2026-12-14): a solve 0.056 ms through the LU, 0.026 ms through the map; forming it 7.1 ms (~130
+  // LU solves), which the faster solves repay after ~240 solves (~12 steps of a viscous station).
+  void formKnownMap();
+  bool hasKnownMap() const { return map_.size() > 0; }
 
 private:
   Domain d_;
@@ -72,12 +71,7 @@ private:
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   double rcond_ = 0;
   fast::SourceTree elements_;  // the boundary's elements (midpoint, half length) for velocityAt
-  // -A^-1 b_known_, formed once by the kSolvesBeforeMap-th solve (under the mutex: solve is const and
-  // a solver may be shared between threads); has_map_ says it is complete.
-  mutable Eigen::MatrixXd map_;
-  mutable std::mutex map_mutex_;
-  mutable std::atomic<int> solves_{0};
-  mutable std::atomic<bool> has_map_{false};
+  Eigen::MatrixXd map_;  // -A^-1 b_known_ once formKnownMap has run (b_known_ is then released)
 };
 
 }  // namespace ssfsrvm::section

@@ -66,14 +66,13 @@ TEST(SectionCauchy, ManufacturedSolutions) {
   }
 }
 
-// The map -A^-1 B that a solver forms after kSolvesBeforeMap solves gives the LU's solutions to
-// round-off, the wall constant included; the solver says when it has it.
+// The map -A^-1 B (formKnownMap) gives the LU's solutions to round-off, the wall constant included.
 TEST(SectionCauchy, KnownValuesMapMatchesTheLuSolve) {
   const Contour box = rectangleSection(2.0, 1.0, 0.2, 0.5);
   DomainSpec s;
   s.half_length = 10, s.depth = 4, s.fs_growth = 1.1, s.body_panels = 80, s.fs_dx = 0.2, s.closure_dx_max = 0.4;
   const Domain d = buildDomain(&box, s);
-  const CauchySolver solver(d);
+  CauchySolver solver(d);
   auto data = [&](int k) {  // boundary data of an analytic f that changes with k
     const cplx a(0.1 + 0.01 * k, -0.4);
     std::vector<double> phi(d.size()), psi(d.size());
@@ -83,21 +82,24 @@ TEST(SectionCauchy, KnownValuesMapMatchesTheLuSolve) {
     }
     return std::make_pair(phi, psi);
   };
+  constexpr int kCases = 8;
   std::vector<std::vector<cplx>> lu;
-  for (int k = 0; k < CauchySolver::kSolvesBeforeMap; ++k) {
-    EXPECT_FALSE(solver.hasKnownMap()) << k;
+  for (int k = 0; k < kCases; ++k) {
     const auto [phi, psi] = data(k);
     lu.push_back(solver.solve(phi, psi));
   }
+  EXPECT_FALSE(solver.hasKnownMap());
+  solver.formKnownMap();
   ASSERT_TRUE(solver.hasKnownMap());
   double worst = 0;
-  for (int k = 0; k < CauchySolver::kSolvesBeforeMap; ++k) {
+  for (int k = 0; k < kCases; ++k) {
     const auto [phi, psi] = data(k);
     const auto f = solver.solve(phi, psi);
+    const auto& r = lu[static_cast<std::size_t>(k)];
     double e = 0, n = 0;
-    for (std::size_t i = 0; i < f.size(); ++i) e += std::norm(f[i] - lu[static_cast<std::size_t>(k)][i]), n += std::norm(lu[static_cast<std::size_t>(k)][i]);
+    for (std::size_t i = 0; i < f.size(); ++i) e += std::norm(f[i] - r[i]), n += std::norm(r[i]);
     worst = std::max(worst, std::sqrt(e / n));
   }
-  fmt::print("map against LU: worst relative L2 difference {:.2e} over {} right-hand sides\n", worst, CauchySolver::kSolvesBeforeMap);
+  fmt::print("map against LU: worst relative L2 difference {:.2e} over {} right-hand sides\n", worst, kCases);
   EXPECT_LT(worst, 1e-12);
 }
