@@ -92,11 +92,11 @@ void SourceTree::build(std::int32_t id, int depth, const std::vector<cplx>& z, c
 
 void SourceTree::shiftUp(int p, std::vector<cplx>& out) const {
   const auto P = static_cast<std::size_t>(p);
-  // Binomials C(l, k) for the shift.
-  std::vector<double> C(P * P, 0.0);
+  // Binomials C(l, k) for the shift, stored k-major: CT[k * P + l].
+  std::vector<double> CT(P * P, 0.0);
   for (std::size_t l = 0; l < P; ++l) {
-    C[l * P] = 1;
-    for (std::size_t k = 1; k <= l; ++k) C[l * P + k] = C[(l - 1) * P + k - 1] + (k < l ? C[(l - 1) * P + k] : 0.0);
+    CT[l] = 1;
+    for (std::size_t k = 1; k <= l; ++k) CT[k * P + l] = CT[(k - 1) * P + l - 1] + (k < l ? CT[k * P + l - 1] : 0.0);
   }
   for (std::size_t lv = levels_.size(); lv-- > 0;) {
     for (std::int32_t id : levels_[lv]) {
@@ -104,7 +104,7 @@ void SourceTree::shiftUp(int p, std::vector<cplx>& out) const {
       if (cl.child < 0) continue;
       for (std::int32_t ch = cl.child; ch < cl.child + cl.children; ++ch) {
         const Cell& cc = cells_[static_cast<std::size_t>(ch)];
-        shiftMoments(C.data(), p, &out[static_cast<std::size_t>(ch) * P], cc.c, cc.h, cl.c, cl.h,
+        shiftMoments(CT.data(), p, &out[static_cast<std::size_t>(ch) * P], cc.c, cc.h, cl.c, cl.h,
                      &out[static_cast<std::size_t>(id) * P]);
       }
     }
@@ -141,10 +141,9 @@ SSFSRVM_TREE_CLONES void addPointMomentsMany(const double* x, const double* y, c
   }
 }
 
-SSFSRVM_TREE_CLONES void shiftMoments(const double* C, int p, const cplx* A1, cplx c1, double h1, cplx c0, double h0,
+SSFSRVM_TREE_CLONES void shiftMoments(const double* CT, int p, const cplx* A1, cplx c1, double h1, cplx c0, double h0,
                                       cplx* A0) {
-  // a_k = A1_k (h1 / h0)^k and d^m, d = (c1 - c0) / h0, in real and imaginary parts; then the
-  // triangular sum with l outside (vectorised over k).
+  // a_k = A1_k (h1 / h0)^k and d^m, d = (c1 - c0) / h0, in real and imaginary parts.
   alignas(64) double ar[kMaxTerms], ai[kMaxTerms], dr[kMaxTerms], di[kMaxTerms];
   const cplx d = (c1 - c0) / h0;
   const double ratio = h1 / h0;
@@ -157,17 +156,21 @@ SSFSRVM_TREE_CLONES void shiftMoments(const double* C, int p, const cplx* A1, cp
     pim = pr * d.imag() + pim * d.real();
     pr = r;
   }
-  for (int l = 0; l < p; ++l) {
-    const double* row = C + static_cast<std::size_t>(l) * static_cast<std::size_t>(p);
-    double sr = 0, si = 0;
-#pragma omp simd reduction(+ : sr, si)
-    for (int k = 0; k <= l; ++k) {
-      const double er = dr[l - k], ei = di[l - k];
-      sr += row[k] * (ar[k] * er - ai[k] * ei);
-      si += row[k] * (ar[k] * ei + ai[k] * er);
+  // A0_l += sum_k a_k C(l, k) d^(l - k): k outside, l >= k inside (contiguous: C transposed, CT[k p + l]).
+  alignas(64) double sr[kMaxTerms] = {}, si[kMaxTerms] = {};
+  const auto P = static_cast<std::size_t>(p);
+  for (std::size_t k = 0; k < P; ++k) {
+    const double a = ar[k], b = ai[k];
+    const double* __restrict col = CT + k * P + k;
+    double* __restrict tr = sr + k;
+    double* __restrict ti = si + k;
+#pragma omp simd
+    for (std::size_t j = 0; j < P - k; ++j) {  // l = k + j
+      tr[j] += col[j] * (a * dr[j] - b * di[j]);
+      ti[j] += col[j] * (a * di[j] + b * dr[j]);
     }
-    A0[l] += cplx(sr, si);
   }
+  for (std::size_t l = 0; l < P; ++l) A0[l] += cplx(sr[l], si[l]);
 }
 
 }  // namespace ssfsrvm::fast

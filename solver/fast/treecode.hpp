@@ -116,8 +116,8 @@ void addPointMomentsMany(const double* x, const double* y, const double* q_re, c
                          std::complex<double> c, double h, int p, std::complex<double>* A);
 
 // The moments of a cell about c0 (scale h0) from a child's about c1 (scale h1), added into A0[0..p):
-// A0_l += sum_{k <= l} C(l, k) A1_k (h1 / h0)^k ((c1 - c0) / h0)^(l - k), C the binomials C[l * p + k].
-void shiftMoments(const double* C, int p, const std::complex<double>* A1, std::complex<double> c1, double h1,
+// A0_l += sum_{k <= l} C(l, k) A1_k (h1 / h0)^k ((c1 - c0) / h0)^(l - k), CT the binomials CT[k * p + l].
+void shiftMoments(const double* CT, int p, const std::complex<double>* A1, std::complex<double> c1, double h1,
                   std::complex<double> c0, double h0, std::complex<double>* A0);
 
 // Adds the moments of a charge q at zeta about c (scale h) to A[0..p).
