@@ -40,10 +40,7 @@ void checkSpec(const Contour& body, const SectionWaveSpec& s) {
   checkSection(body, "section");
 }
 
-struct Tank {
-  FlowSpec flow;
-  double t_end = 0, dt = 0;
-};
+using Tank = WaveTank;
 
 // The tank of the spec: body at y = 0, patch at -patch_distance, each wall beach_gap + beach beyond the
 // farther of the patch edge and the body; symmetric about the body so both sides see the same mesh rules.
@@ -160,6 +157,8 @@ Record runStationFree(const Contour& body, const SectionWaveSpec& s, const Tank&
 }
 
 }  // namespace
+
+WaveTank waveTank(const Contour& body, const SectionWaveSpec& spec, SectionWaveResult& r) { return makeTank(body, spec, r); }
 
 double emptyPlaneWave(const FlowSpec& tank, double dt, double t0, double t1, double y) {
   if (!tank.patch || !(tank.patch->omega > 0)) throw InputError("waves", "the calibration run needs an oscillating patch");

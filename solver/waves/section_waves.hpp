@@ -77,6 +77,15 @@ struct SectionWaveEnsemble {
   analysis::Interval sway, heave, roll;  // first-harmonic amplitudes, m, m, rad
 };
 
+// The tank of a spec (body at y = 0, the patch on the weather side, beaches), the step and the run's end;
+// sets r's wave figures and window. The patch amplitude is 1 Pa (scale it). For diagnostics that step the
+// flow themselves (tests/solver/waves/bench_viscous_wave_loads).
+struct WaveTank {
+  section::FlowSpec flow;
+  double t_end = 0, dt = 0;
+};
+WaveTank waveTank(const section::Contour& body, const SectionWaveSpec& spec, SectionWaveResult& r);
+
 // The first-harmonic wave amplitude (omega the patch's) at y in the plane `tank` without a body, its
 // patch as given, stepped with dt from calm water to t1 and analysed over whole periods in [t0, t1]:
 // the calibration run of a patch (linear surface: the amplitude is proportional to the patch pressure).

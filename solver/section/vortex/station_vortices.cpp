@@ -171,10 +171,10 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
       for (std::size_t k = 0; k + 1 < d.body.size(); ++k) {
         const cplx dz = d.z[d.body[k + 1]] - d.z[d.body[k]];
         const double ds = std::abs(dz);
-        const double g = s[k] * ds / std::erf(1.0);
+        const double g = s[k] * ds / std::erf(creation_offset_);
         if (pass == 0) {
           const cplx N = -I * dz / ds;
-          cplx p = 0.5 * (d.z[d.body[k]] + d.z[d.body[k + 1]]) + core_ * N;
+          cplx p = 0.5 * (d.z[d.body[k]] + d.z[d.body[k + 1]]) + creation_offset_ * core_ * N;
           if (p.imag() > -surface_band_ * core_) continue;  // next to the waterline: not created (see the header)
           reflect(flow, body, p, p);
           row[k] = z_.size();
@@ -212,9 +212,9 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
   const auto f1 = flow.solveBoundary(phi, vel);
   std::array<std::vector<cplx>, 3> mode_velocity;
   const auto w1 = blobVelocity(flow, f1, flow.hasBody() ? &mode_velocity : nullptr);
-  std::vector<cplx> u1(z_.size());
-  for (std::size_t j = 0; j < z_.size(); ++j) u1[j] = std::conj(w1[j]) - frame(z0[j]);
-  if (flow.hasBody()) recordVortexLoad(flow, f1, u1, vel, mode_velocity);
+  std::vector<cplx> u1(z_.size()), fr(z_.size());
+  for (std::size_t j = 0; j < z_.size(); ++j) fr[j] = frame(z0[j]), u1[j] = std::conj(w1[j]) - fr[j];
+  if (flow.hasBody()) recordVortexLoad(flow, f1, u1, vel, mode_velocity, fr);
   for (std::size_t j = 0; j < z_.size(); ++j) {
     cplx p = z0[j] + dt * u1[j];
     reflect(flow, body, z0[j], p);
@@ -314,13 +314,17 @@ std::vector<double> StationVortices::wallVorticity(const SectionFlow& flow) cons
 }
 
 void StationVortices::recordVortexLoad(const SectionFlow& flow, const std::vector<cplx>& f, const std::vector<cplx>& u,
-                                       const Vec3d& vel, const std::array<std::vector<cplx>, 3>& wx) {
+                                       const Vec3d& vel, const std::array<std::vector<cplx>, 3>& wx,
+                                       const std::vector<cplx>& frame) {
   const Domain& d = flow.domain();
   const cplx ref = flow.spec().ref;
   // Vortex force: (omega x u) . grad X = Re(i omega (u + i v) dX/dz) per blob (wx = grad X_k at the blobs).
-  Vec3d fv = Vec3d::Zero();
+  Vec3d fv = Vec3d::Zero(), ff = Vec3d::Zero();
   for (std::size_t j = 0; j < z_.size(); ++j)
-    for (int k = 0; k < 3; ++k) fv(k) -= rho_ * g_[j] * (I * u[j] * wx[k][j]).real();
+    for (int k = 0; k < 3; ++k) {
+      fv(k) -= rho_ * g_[j] * (I * u[j] * wx[k][j]).real();
+      ff(k) += rho_ * g_[j] * (I * frame[j] * wx[k][j]).real();
+    }
   // Slip term rho int |u_s|^2 / 2 n_k ds (n = -i t out of the body, into the fluid) and the viscous
   // term -mu sum omega (dX_k - t . V_k ds) per panel; the friction -mu... + mu omega t . V_k ds is
   // friction() below, so the viscous term is friction() - mu sum omega dX_k.
@@ -339,7 +343,7 @@ void StationVortices::recordVortexLoad(const SectionFlow& flow, const std::vecto
     }
   }
   fw += friction(flow, om);
-  vortex_parts_[0] = fv, vortex_parts_[1] = fw, vortex_parts_[2] = fs;
+  vortex_parts_[0] = fv, vortex_parts_[1] = fw, vortex_parts_[2] = fs, vortex_parts_[3] = ff;
   vortex_load_ = fv + fw + fs;
   has_vortex_load_ = true;
 }
@@ -405,7 +409,7 @@ void StationVortices::save(CheckpointWriter& w) const {
   w.matrix(wall_load_), w.matrix(removal_load_);
   w.boolean(has_wall_load_);
   w.matrix(vortex_load_);
-  for (const auto& p : vortex_parts_) w.matrix(p);
+  for (int i = 0; i < 3; ++i) w.matrix(vortex_parts_[i]);  // the frame part is a diagnostic of the last step
   w.boolean(has_vortex_load_);
   w.f64(mismatch_);
   w.i64(steps_);
@@ -429,7 +433,7 @@ void StationVortices::restore(CheckpointReader& r) {
   r.matrix(wall_load_), r.matrix(removal_load_);
   has_wall_load_ = r.boolean();
   r.matrix(vortex_load_);
-  for (auto& p : vortex_parts_) r.matrix(p);
+  for (int i = 0; i < 3; ++i) r.matrix(vortex_parts_[i]);
   has_vortex_load_ = r.boolean();
   mismatch_ = r.f64();
   steps_ = r.i64();

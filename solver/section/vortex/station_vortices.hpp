@@ -114,6 +114,8 @@ public:
   const Vec3d& vortexLoadForce() const { return vortex_parts_[0]; }
   const Vec3d& vortexLoadViscous() const { return vortex_parts_[1]; }
   const Vec3d& vortexLoadSlip() const { return vortex_parts_[2]; }
+  // Diagnostic: the part of the vortex force from the frame velocity in u_j (-rho sum Gamma_j (e_z x -V_frame) . grad X_k).
+  const Vec3d& vortexLoadFrame() const { return vortex_parts_[3]; }
   // W at the body nodes (indexed as Domain::body) and the port-waterline mismatch
   // W(port) - Phi_surface(port waterline), the circulation defect of the path.
   std::vector<double> wallPotential(const SectionFlow& flow, const Eigen::VectorXd& phi, const Vec3d& vel,
@@ -139,6 +141,10 @@ public:
   static double distanceToContour(const Contour& body, cplx p);
   // The shear-free surface band, in cores below z = 0: no creation above it, blobs entering it are removed.
   void setSurfaceBand(double cores) { surface_band_ = cores; }
+  // Distance of the created row from the wall, in cores (default 1; Gamma = u_s ds / erf(offset)). The
+  // row's outer effect grows with it (solver/section/README.md, "The blob layer's outer effect").
+  void setCreationOffset(double cores) { creation_offset_ = cores; }
+  double creationOffset() const { return creation_offset_; }
   // Creation passes per step: the first places the row, each further one adds the slip left to it.
   void setCreationPasses(int passes) { creation_passes_ = std::max(passes, 1); }
   // The rms slip at the creation panels' midpoints before the first creation pass and before the last (0 when one).
@@ -179,13 +185,14 @@ private:
   Vec3d friction(const SectionFlow& flow, const std::vector<double>& omega) const;
   std::vector<double> wallVorticity(const SectionFlow& flow) const;  // at the body panel midpoints
   void recordVortexLoad(const SectionFlow& flow, const std::vector<cplx>& f, const std::vector<cplx>& u, const Vec3d& vel,
-                        const std::array<std::vector<cplx>, 3>& mode_velocity);
+                        const std::array<std::vector<cplx>, 3>& mode_velocity, const std::vector<cplx>& frame);
   void reflect(const SectionFlow& flow, const Contour* body, cplx from, cplx& to) const;
   void setBodyBox(const Contour* body);  // body_box_ for reflect's quick rejection
 
   double nu_, core_, rho_;
   RandomWalk walk_;
   std::vector<cplx> z_, u_;  // positions, last convection velocity (u + i v)
+
   std::vector<double> g_;
   cplx c_ = 0;
   bool has_centre_ = false;
@@ -194,7 +201,7 @@ private:
   Vec3d wall_load_ = Vec3d::Zero(), removal_load_ = Vec3d::Zero();
   bool has_wall_load_ = false;
   Vec3d vortex_load_ = Vec3d::Zero();
-  Vec3d vortex_parts_[3] = {Vec3d::Zero(), Vec3d::Zero(), Vec3d::Zero()};
+  Vec3d vortex_parts_[4] = {Vec3d::Zero(), Vec3d::Zero(), Vec3d::Zero(), Vec3d::Zero()};
   bool has_vortex_load_ = false;
   double mismatch_ = 0;
   double merge_from_ = 6, merge_cell_ = 1, surface_band_ = 3;
@@ -207,6 +214,7 @@ private:
   cplx ref_ = 0;
   double reach_ = 0;  // largest distance of a wall node from ref (set by step())
   double field_tol_ = 0;
+  double creation_offset_ = 1;
   cplx box_lo_ = 0, box_hi_ = 0;  // the bounding box of the body given to step()
 };
 

@@ -2,7 +2,7 @@
 # convergence (about 2 minutes), and the viscous ensemble at 3061 (about 2 CPU minutes more), in a second
 # executable labelled validation and data.
 ssfsrvm_add_gtest(test_solver_waves
-  SOURCES test_flume_record.cpp test_section_waves.cpp
+  SOURCES test_flume_record.cpp test_section_waves.cpp test_viscous_wave_radiation.cpp
   LIBS ssfsrvm_solver)
 target_include_directories(test_solver_waves PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 
@@ -11,3 +11,8 @@ ssfsrvm_add_gtest(test_solver_waves_validation
   LIBS ssfsrvm_solver
   LABELS validation data)
 target_include_directories(test_solver_waves_validation PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+
+# The viscous station's loads in beam waves, part by part (not a test; `--target bench_viscous_wave_loads`).
+add_executable(bench_viscous_wave_loads EXCLUDE_FROM_ALL bench_viscous_wave_loads.cpp)
+target_link_libraries(bench_viscous_wave_loads PRIVATE ssfsrvm_solver ssfsrvm_warnings)
+target_include_directories(bench_viscous_wave_loads PRIVATE ${CMAKE_SOURCE_DIR}/tests)
