@@ -6,7 +6,10 @@
 // the data's 0.77 (-24% to -26%; 0.33 at 40 panels and 60 steps), and the rounded bilges C, D shed
 // too much (solver/section/README.md). The wall relation (wallLoad, kept as a diagnostic) read
 // 0.59 of the impulse's damping of a plate at KC 4 in open water; in the station the two loads
-// agree within the seed scatter, so the shortfall is in the flow, not the load.
+// agree within the seed scatter, so the shortfall is in the flow, not the load. The created row one core
+// off the wall has an outer effect (a doublet sheet 2 h gamma, a line source where the layer ends) that
+// the real Stokes layer has not: it halves the NTNU section's roll radiation at 40 panels
+// (test_viscous_wave_radiation; solver/section/README.md, "The blob layer's outer effect").
 // Tests (test_station_vortices, test_forced_viscous): the field in the section flow's boundary data;
 // creation that takes the rms slip of a rolling circle from 0.14 to 0.047 m/s; the wall potential's
 // circuit; bit-for-bit repeats; viscous damping above the potential one.

@@ -136,6 +136,11 @@ TEST(SectionWavesValidation, ConvergenceOfTheTank) {
 // From the defaults one finer step moves roll by -1.4 (panels) and -4.2 (dt) points, inside the seed
 // spread there (8.7 points between seeds 1 and 2); sway is seed noise (14-41 %). At the defaults viscous
 // roll is +25 to +34 %, the inviscid station's +16.5 %: the blobs raise the response at every resolution.
+// Why (solver/section/README.md, "The blob layer's outer effect"; bench_viscous_wave_loads,
+// test_viscous_wave_radiation): not the viscous roll moment, which damps (-0.146 J/m per period with sway
+// held), but the created row one core off the wall, whose outer effect cancels half the section's roll
+// radiation (surface-term damping 0.46 of the potential at 0.02 rad, 40 panels; 0.68 at 80 panels): the
+// eddy damping added is less than the radiation damping removed. Not fixed: the guards stand.
 TEST(SectionWavesValidation, NtnuViscousEnsembleAt3061) {
   Eigen::setNbThreads(1);
   SSFSRVM_REQUIRE_DATA(file, "experiments/lewis_section_2d_beam_waves_NTNU/3PPH/3061_2.csv");
