@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 #include <numbers>
 
 #include "solver/common/error.hpp"
@@ -307,10 +308,26 @@ std::vector<double> StationVortices::wallVorticity(const SectionFlow& flow) cons
   const double d2 = core_ * core_;
   std::vector<double> om(d.body.size() > 0 ? d.body.size() - 1 : 0, 0.0);
   for (std::size_t k = 0; k < om.size(); ++k) {
-    const cplx m = 0.5 * (d.z[d.body[k]] + d.z[d.body[k + 1]]);
-    for (std::size_t j = 0; j < z_.size(); ++j) om[k] += g_[j] * std::exp(-std::norm(m - z_[j]) / d2) / (kPi * d2);
+    const cplx a = d.z[d.body[k]], b = d.z[d.body[k + 1]], m = 0.5 * (a + b), n = -I * (b - a);  // n into the fluid
+    // Each blob on the fluid side of the panel's line with its mirror image across that line, of the SAME
+    // sign (the even extension of the vorticity, as MappedRvm::vortexForce): a one-sided kernel sum sees
+    // only the half of a core inside the fluid and reads half the wall vorticity as the core shrinks.
+    // The image is as far from m as the blob (m is on the line): its kernel doubles the blob's. Blobs
+    // behind the line (round a corner) get none.
+    for (std::size_t j = 0; j < z_.size(); ++j) {
+      const double kernel = g_[j] * std::exp(-std::norm(m - z_[j]) / d2) / (kPi * d2);
+      om[k] += ((z_[j] - m) * std::conj(n)).real() > 0 ? 2 * kernel : kernel;
+    }
   }
   return om;
+}
+
+void StationVortices::setBlobs(std::vector<cplx> z, std::vector<double> g) {
+  if (z.size() != g.size()) throw InputError("station blobs", fmt::format("{} positions and {} circulations", z.size(), g.size()));
+  z_ = std::move(z), g_ = std::move(g);
+  u_.assign(z_.size(), cplx(0));
+  budget_.total = 0;
+  for (double x : g_) budget_.total += x;
 }
 
 void StationVortices::recordVortexLoad(const SectionFlow& flow, const std::vector<cplx>& f, const std::vector<cplx>& u,

@@ -44,7 +44,8 @@
 //      setMergeNearCell, setMergeLevels; the study in bench/README.md "Population control").
 // Loads: vortexLoad() below (the vortex force with the mode potentials, the station's load) and, as
 // a diagnostic, wallLoad() (the wall relation over a step, plus the skin friction mu omega_wall
-// along t, omega_wall from the blobs' kernels at the panel midpoints).
+// along t, omega_wall from the blobs' kernels at the panel midpoints with same-sign mirror images,
+// wallVorticity).
 #include <Eigen/Dense>
 #include <algorithm>
 #include <array>
@@ -175,6 +176,13 @@ public:
   double core() const { return core_; }
   const StationVortexBudget& budget() const { return budget_; }
 
+  // The wall vorticity at the body panel midpoints (friction and the viscous wall term): the blobs' kernels
+  // with each blob's same-sign mirror image across the panel's line (the even extension).
+  std::vector<double> wallVorticity(const SectionFlow& flow) const;
+  // Replaces the blobs (positions, circulations; the convection velocities zeroed): a known vorticity
+  // field for tests. InputError for lists of different lengths.
+  void setBlobs(std::vector<cplx> z, std::vector<double> g);
+
   // Slip (tangential velocity relative to the body) at the body panel midpoints for the boundary
   // solution f (SectionFlow::solveBoundary).
   std::vector<double> slip(const SectionFlow& flow, const std::vector<cplx>& f, const Vec3d& vel) const;
@@ -186,7 +194,6 @@ private:
                                  std::array<std::vector<cplx>, 3>* modes = nullptr) const;
   // mu omega_wall along t, omega (wallVorticity) from the kernels.
   Vec3d friction(const SectionFlow& flow, const std::vector<double>& omega) const;
-  std::vector<double> wallVorticity(const SectionFlow& flow) const;  // at the body panel midpoints
   void recordVortexLoad(const SectionFlow& flow, const std::vector<cplx>& f, const std::vector<cplx>& u, const Vec3d& vel,
                         const std::array<std::vector<cplx>, 3>& mode_velocity, const std::vector<cplx>& frame);
   void reflect(const SectionFlow& flow, const Contour* body, cplx from, cplx& to) const;

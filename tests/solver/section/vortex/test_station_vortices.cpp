@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "solver/common/error.hpp"
 #include "solver/section/vortex/station_vortices.hpp"
 #include "solver/section/vortex/viscous_roll.hpp"
 
@@ -214,4 +215,46 @@ TEST(StationVortices, PopulationControlKeepsKelvinAndBoundsTheWallLayer) {
   EXPECT_GT(merged_now, merged_earlier);
   EXPECT_LT(now.blobs, 3 * earlier.blobs / 4) << "earlier control " << earlier.blobs;
   EXPECT_GT(now.blobs, 0u);
+}
+
+// The wall vorticity (friction and the viscous wall term) against a known field: blobs of core 5 mm on a
+// 1 mm lattice filling a layer of uniform vorticity omega0 = 10 1/s, 0.06 m thick, under the flat bottom
+// of a box section (B 0.4 m, d 0.2 m), from 0.15 m to port to 0.15 m to starboard. At the bottom's panel
+// midpoints within 0.1 m of the centre the wall vorticity is omega0: the same-sign mirror images give it
+// within 1 % (the lattice and the layer's edges 10 cores away); the one-sided kernel sum alone reads
+// omega0 / 2 there (the half of each core inside the body), which fails this test.
+TEST(StationVortices, WallVorticityOfAUniformLayerAtAFlatWall) {
+  const Contour body = rectangleSection(0.40, 0.20, 0.0, 0.05);
+  FlowSpec f;
+  f.domain.depth = 1.0;
+  f.domain.half_length = 3.0;
+  f.domain.body_panels = 80;
+  f.domain.fs_dx = 0.05;
+  f.domain.fs_dx_near = 0.01;
+  f.domain.fs_growth = 1.15;
+  f.domain.closure_dx_max = 0.2;
+  f.beach = {1.0, 6.0};
+  const double core = 0.005, a = 0.001, omega0 = 10.0;
+  auto vort = std::make_shared<vortex::StationVortices>(1e-6, core, 1000, 1);
+  vort->setCentre({0, -0.1});
+  std::vector<cplx> z;
+  std::vector<double> g;
+  for (double y = -0.15 + a / 2; y < 0.15; y += a)
+    for (double h = a / 2; h < 0.06; h += a) z.emplace_back(y, -0.20 - h), g.push_back(omega0 * a * a);
+  vort->setBlobs(z, g);
+  const SectionFlow flow(&body, f, vort);
+  const Domain& d = flow.domain();
+  const auto om = vort->wallVorticity(flow);
+  int checked = 0;
+  double worst = 0;
+  for (std::size_t k = 0; k + 1 < d.body.size(); ++k) {
+    const cplx m = 0.5 * (d.z[d.body[k]] + d.z[d.body[k + 1]]);
+    if (std::abs(m.imag() + 0.20) > 1e-9 || std::abs(m.real()) > 0.1) continue;
+    worst = std::max(worst, std::abs(om[k] / omega0 - 1));
+    ++checked;
+  }
+  fmt::print("uniform layer at the bottom: {} midpoints, worst |omega_wall / omega0 - 1| = {:.4f}\n", checked, worst);
+  EXPECT_GE(checked, 10);
+  EXPECT_LT(worst, 0.01);
+  EXPECT_THROW(vort->setBlobs({cplx(0, -0.3)}, {}), ssfsrvm::InputError);
 }
