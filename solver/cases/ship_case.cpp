@@ -97,6 +97,9 @@ void declareShipCase(ParamTable& t, ShipCase& c) {
   t.add("pmm.y_max", &c.pmm_y_max, "PMM sway amplitude", "m").range(0.0, 100.0);
   t.add("pmm.period", &c.pmm_period, "PMM period", "s").range(0.0, 1e4);
   t.add("pmm.skip_periods", &c.pmm_skip_periods, "PMM periods left out of the analysis (the start-up)").range(0.0, 1e3);
+  t.add("pmm.lpp", &c.pmm_lpp,
+        "Length between perpendiculars of the non-dimensional derivatives, sinkage and trim (seed 001 section 4.1); "
+        "0: the hull's waterline length", "m").range(0.0, 1e4);
   t.add("fluid.depth", &c.depth, "Water depth; 0: deep water", "m").range(0.0, 1e4);
   t.add("fluid.nu", &c.nu, "Kinematic viscosity", "m^2/s").range(0.0, 1.0);
   t.add("fluid.g", &c.g, "Gravity", "m/s^2").range(0.1, 100.0);
@@ -350,7 +353,7 @@ public:
     ds.share = placement_.share;
     ds.max_blobs = static_cast<std::size_t>(std::max(case_.max_blobs, 0));
     ds.piercing_only = case_.station_model == "flow";  // the section flow has one body piercing the surface
-    setPmm(ds, h.waterline_length);
+    setPmm(ds, case_.pmm_lpp > 0 ? case_.pmm_lpp : h.waterline_length);
     if (waves()) {
       const auto& w = case_.waves;
       if (!(w.period > 0)) throw InputError("waves.period", "regular waves need a period > 0");

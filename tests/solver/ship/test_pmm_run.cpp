@@ -84,6 +84,19 @@ TEST(PmmRun, PureSwayOfACylinderGivesItsAddedMassAsYvdot) {
   EXPECT_NE(header.find(",N_yaw"), std::string::npos) << header;
 }
 
+// pmm.lpp is the length of the non-dimensional forms (seed 001 uses Lpp, not the waterline length):
+// the same run with lpp = 2.5 m gives Yvdot' = Yvdot / (0.5 rho Lpp^3), the load being the same.
+TEST(PmmRun, TheStatedLppIsTheLengthOfTheNonDimensionalForms) {
+  const auto dir = scratch("lpp");
+  ShipCase c = cylinderPmm(dir, "sway");
+  const nlohmann::json wl = runToEnd(c, dir / "waterline");
+  c.pmm_lpp = 2.5;
+  const nlohmann::json lpp = runToEnd(c, dir / "lpp");
+  ASSERT_FALSE(wl.contains("error") || lpp.contains("error"));
+  EXPECT_NEAR(lpp["Yvdot"].get<double>(), wl["Yvdot"].get<double>() * std::pow(kLength / 2.5, 3),
+              1e-9 * std::abs(wl["Yvdot"].get<double>()));
+}
+
 TEST(PmmRun, PureYawOfACylinderGivesItsAddedInertiaAsNrdot) {
   const auto dir = scratch("yaw");
   const nlohmann::json p = runToEnd(cylinderPmm(dir, "yaw"), dir / "out");
