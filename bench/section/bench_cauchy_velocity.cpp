@@ -134,7 +134,7 @@ int main(int argc, char** argv) {
   }
   // The boundary solve through the LU and through the map -A^-1 B (CauchySolver::formKnownMap), and
   // the forming of the map.
-  if (!json) {
+  if (!json && velocity) {
     CauchySolver fresh(flow.domain());
     const std::size_t nn = flow.domain().size();
     std::vector<double> pk(nn), sk(nn);
@@ -163,7 +163,8 @@ int main(int argc, char** argv) {
   // The blobs' potential f = phi + i psi at the boundary's nodes (each blob paired with a counter-vortex
   // at the section's centre, Gaussian core 0.004 m), seeded circulations.
   const std::vector<cplx>& nodes = flow.domain().z;
-  if (!json) std::printf("blob potential at the %zu boundary nodes\n%8s %12s %12s\n", nodes.size(), "blobs", "tol 1e-6 (s)", "rel L2 err");
+  if (!json && potential)
+    std::printf("blob potential at the %zu boundary nodes\n%8s %12s %12s\n", nodes.size(), "blobs", "tol 1e-6 (s)", "rel L2 err");
   out += json ? "],\"potential\":[" : "";
   bool first = true;
   for (std::size_t n : potential ? sizes : std::vector<std::size_t>{}) {
