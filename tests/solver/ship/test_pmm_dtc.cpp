@@ -13,7 +13,7 @@
 // paper's sign was compared as it is printed and this error read -1042 %). Before those two terms:
 // Y'v -0.0334 (95.3 %), N'v -0.0121 (95.9 %), Y'vdot -0.0194 (394 %), N'vdot +0.0029 (97.4 %),
 // sinkage' +1.20e-3 (125 %), trim' -0.0167 (1241 %): Y'v and N'v got worse by 0.1 and 1.0 points
-// (inside their guards), the others better. Since 2026-12-15 the non-dimensional forms use seed
+// (inside their guards), the others better. Since 2026-12-14 the non-dimensional forms use seed
 // 001's Lpp 3.984 m (pmm.lpp in the case file) instead of the mesh's waterline length 4.056 m; the
 // loads are the same, the figures scale by (4.056 / 3.984)^k: Y'v -0.0343 (+95.2 %), N'v -0.00965
 // (+96.8 %), Y'vdot -0.0203 (-407 %: its guard moved from 396 to 412 with the length, not the
