@@ -1,9 +1,10 @@
 // The boundary's Cauchy integral at a station's blobs (issue 5): CauchySolver::velocityAt by the
 // element treecode at tolerance 1e-6, for one solution and for four at the same points (the
 // predictor's call: the flow and the three modes), against the element sums point by point
-// (tol = 0) for the error; and the blobs' potential at the boundary nodes (fast::blobPotential, the
-// treecode at 1e-6 against its direct sum), the other per-step sum whose targets are few.
-// CPU seconds of the one thread, best of k.
+// (tol = 0) for the error; the blobs' potential at the boundary nodes (fast::blobPotential, the
+// treecode at 1e-6 against its direct sum), the other per-step sum whose targets are few; and the
+// boundary solve (CauchySolver::solve, LU and formKnownMap). CPU seconds of the one thread, best of k.
+// Exits 1 when an error exceeds the tolerance or one and four solutions differ.
 //   bench_cauchy_velocity [N ...] [--repeats K] [--velocity-only | --potential-only] [--json]     (default N: 1000 3000 10000 30000)
 // Section: bench_station_step's half-immersed circle R = 0.14 m (80 body panels, the default hull's
 // station size, and its free surface), the points seeded as its blobs: 40 % in a boundary layer
@@ -118,6 +119,10 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < m; ++i) ref[i] = s.velocityAt(f[r], p[i]), got[i] = w4[r][i];
       err = std::max(err, relL2(got, ref));
     }
+    if (!(err <= 1e-6)) {
+      std::fprintf(stderr, "bench_cauchy_velocity: velocity error %.3g above the tolerance 1e-6 at %zu points\n", err, n);
+      return 1;
+    }
     for (std::size_t i = 0; i < m; ++i)
       if (w1[i] != w4[0][i]) {
         std::fprintf(stderr, "bench_cauchy_velocity: one and four solutions differ at point %zu\n", i);
@@ -184,6 +189,10 @@ int main(int argc, char** argv) {
     if (n <= 3000) {
       fast::blobPotential(zb, gam, kCore, cplx(0, -0.07), nodes, fd, 0);
       err = relL2(fp, fd);
+      if (!(err <= 1e-6)) {
+        std::fprintf(stderr, "bench_cauchy_velocity: potential error %.3g above the tolerance 1e-6 at %zu blobs\n", err, n);
+        return 1;
+      }
     }
     if (json) {
       char line[160];
