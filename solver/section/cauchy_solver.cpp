@@ -71,8 +71,10 @@ void cauchyRow(const std::vector<cplx>& z, std::size_t i, std::vector<cplx>& row
 #endif
 
 // The element treecode's points come in groups of at most kGroup; the kernels below run over a
-// whole group padded to kGroup (fixed trip counts the compiler vectorises: 2 AVX-512 vectors).
-constexpr std::size_t kGroup = 16;
+// whole group padded to kGroup (fixed trip counts the compiler vectorises: 4 AVX-512 vectors). 32 points: at
+// 3e3 points (a station's blobs) 3.2-3.4 ms a 4-solution call against 4.3-5.6 with 16 and 4.8-5.4 with 64
+// (bench_cauchy_velocity, 2026-12-14, load 8); 64 is faster from 3e4 points.
+constexpr std::size_t kGroup = 32;
 
 // - sum_{k >= 1} (A_k / k) t^k, t = h / (z - c), added into (sr, si) at the kGroup points (x, y): the
 // far field of fast::farLogSeries, with ar, ai = A_k / k. Horner over k outside, the points inside.
