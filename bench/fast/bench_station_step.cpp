@@ -25,6 +25,7 @@
 #include "solver/section/section_flow.hpp"
 #include "solver/section/vortex/random_walk.hpp"
 #include "solver/section/vortex/station_vortices.hpp"
+#include "support/circle_tank.hpp"
 
 namespace {
 using namespace ssfsrvm;
@@ -33,18 +34,7 @@ using cplx = std::complex<double>;
 
 constexpr double kR = 0.14, kNu = 1e-6, kCore = 0.004, kDt = 0.01;
 
-FlowSpec spec() {
-  FlowSpec f;
-  f.domain.depth = 0.78;
-  f.domain.half_length = 6.4;
-  f.domain.body_panels = 80;
-  f.domain.fs_dx = 0.078;
-  f.domain.fs_dx_near = 0.01;
-  f.domain.fs_growth = 1.15;
-  f.domain.closure_dx_max = 0.2;
-  f.beach = {2.3, 6.28};
-  return f;
-}
+FlowSpec spec() { return ssfsrvm::test::circleTank(80); }
 
 // The record StationVortices::save writes (station_vortices.cpp), with n seeded blobs: the head
 // (tag, nu, core, centre, generator) and the blobs written here, the rest (budget, loads, counters)

@@ -8,3 +8,4 @@ target_include_directories(bench_population PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 # The element treecode of CauchySolver::velocityAt at a station's blobs, one and four solutions.
 add_executable(bench_cauchy_velocity bench_cauchy_velocity.cpp)
 target_link_libraries(bench_cauchy_velocity PRIVATE ssfsrvm_solver ssfsrvm_warnings)
+target_include_directories(bench_cauchy_velocity PRIVATE ${CMAKE_SOURCE_DIR}/tests)

@@ -22,6 +22,7 @@
 #include "solver/fast/potential.hpp"
 #include "solver/section/section_flow.hpp"
 #include "solver/section/shapes2d.hpp"
+#include "support/circle_tank.hpp"
 
 namespace {
 using namespace ssfsrvm;
@@ -30,18 +31,7 @@ using cplx = std::complex<double>;
 
 constexpr double kR = 0.14, kCore = 0.004;
 
-FlowSpec spec() {
-  FlowSpec f;
-  f.domain.depth = 0.78;
-  f.domain.half_length = 6.4;
-  f.domain.body_panels = 80;
-  f.domain.fs_dx = 0.078;
-  f.domain.fs_dx_near = 0.01;
-  f.domain.fs_growth = 1.15;
-  f.domain.closure_dx_max = 0.2;
-  f.beach = {2.3, 6.28};
-  return f;
-}
+FlowSpec spec() { return ssfsrvm::test::circleTank(80); }
 
 std::vector<cplx> seededPoints(std::size_t n, std::uint64_t seed) {
   std::mt19937_64 rng(seed);

@@ -7,25 +7,9 @@
 
 #include "solver/section/section_flow.hpp"
 #include "solver/section/shapes2d.hpp"
+#include "support/circle_tank.hpp"
 
 using namespace ssfsrvm::section;
-
-namespace {
-
-FlowSpec halfCircleTank() {
-  FlowSpec f;
-  f.domain.depth = 0.78;
-  f.domain.half_length = 6.4;
-  f.domain.body_panels = 60;
-  f.domain.fs_dx = 0.078;
-  f.domain.fs_dx_near = 0.01;
-  f.domain.fs_growth = 1.15;
-  f.domain.closure_dx_max = 0.2;
-  f.beach = {2.3, 6.28};
-  return f;
-}
-
-}  // namespace
 
 // A deforming section (forward speed) has a normal acceleration d V_n / dt on its body, set as the
 // body stream function's rate. surfaceRest, the pressure term of the viscous stations' vortex-force
@@ -33,7 +17,7 @@ FlowSpec halfCircleTank() {
 // the hull's growth-rate pressure (U^2 S'') from every viscous plane at speed.
 TEST(SectionFlow, SurfaceRestCarriesTheDeformingContoursNormalAcceleration) {
   const Contour body = circleSection(0.14, 0, 1024);
-  SectionFlow flow(&body, halfCircleTank());
+  SectionFlow flow(&body, ssfsrvm::test::circleTank());
   const auto m = static_cast<Eigen::Index>(flow.surfaceSize());
   std::srand(11);
   const Eigen::VectorXd eta = 0.01 * Eigen::VectorXd::Random(m), phi = 0.01 * Eigen::VectorXd::Random(m);

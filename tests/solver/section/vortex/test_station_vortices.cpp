@@ -8,6 +8,7 @@
 #include "solver/common/error.hpp"
 #include "solver/section/vortex/station_vortices.hpp"
 #include "solver/section/vortex/viscous_roll.hpp"
+#include "support/circle_tank.hpp"
 
 using namespace ssfsrvm::section;
 
@@ -26,15 +27,7 @@ double rms(const std::vector<double>& v) {
 // Also checked: a cut down to the bottom instead of the counter-vortex left the slip unchanged.
 TEST(StationVortices, CreationCancelsMostOfTheSlipOfARollingCircle) {
   const Contour body = circleSection(0.14, 0, 1024);
-  FlowSpec f;
-  f.domain.depth = 0.78;
-  f.domain.half_length = 6.4;
-  f.domain.body_panels = 60;
-  f.domain.fs_dx = 0.078;
-  f.domain.fs_dx_near = 0.01;
-  f.domain.fs_growth = 1.15;
-  f.domain.closure_dx_max = 0.2;
-  f.beach = {2.3, 6.28};
+  FlowSpec f = ssfsrvm::test::circleTank();
   auto vort = std::make_shared<vortex::StationVortices>(1e-6, 0.01, 1000, 1);
   vort->setCentre({0, -0.07});
   const SectionFlow flow(&body, f, vort);
@@ -59,18 +52,10 @@ namespace {
 // The rolling circle of the test above, as a flow with its field.
 struct RollingCircle {
   Contour body = circleSection(0.14, 0, 1024);
-  FlowSpec f;
+  FlowSpec f = ssfsrvm::test::circleTank();
   std::shared_ptr<vortex::StationVortices> vort;
   std::unique_ptr<SectionFlow> flow;
   explicit RollingCircle(std::uint64_t seed) {
-    f.domain.depth = 0.78;
-    f.domain.half_length = 6.4;
-    f.domain.body_panels = 60;
-    f.domain.fs_dx = 0.078;
-    f.domain.fs_dx_near = 0.01;
-    f.domain.fs_growth = 1.15;
-    f.domain.closure_dx_max = 0.2;
-    f.beach = {2.3, 6.28};
     vort = std::make_shared<vortex::StationVortices>(1e-6, 0.01, 1000, seed);
     vort->setCentre({0, -0.07});
     flow = std::make_unique<SectionFlow>(&body, f, vort);
@@ -127,16 +112,7 @@ TEST(StationVortices, RepeatsBitForBitFromItsSeed) {
 namespace {
 SectionFlow halfCircleFlow() {
   const Contour body = circleSection(0.14, 0, 1024);
-  FlowSpec f;
-  f.domain.depth = 0.78;
-  f.domain.half_length = 6.4;
-  f.domain.body_panels = 60;
-  f.domain.fs_dx = 0.078;
-  f.domain.fs_dx_near = 0.01;
-  f.domain.fs_growth = 1.15;
-  f.domain.closure_dx_max = 0.2;
-  f.beach = {2.3, 6.28};
-  return SectionFlow(&body, f);
+  return SectionFlow(&body, ssfsrvm::test::circleTank());
 }
 }  // namespace
 
