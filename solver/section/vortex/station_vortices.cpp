@@ -95,6 +95,32 @@ void StationVortices::setBodyBox(const Contour* body) {
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   for (const auto& p : body->points) x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
   box_lo_ = {x0, y0}, box_hi_ = {x1, y1};
+  const auto& q = body->points;
+  const std::size_t nb = std::clamp<std::size_t>(q.size() / 3, 1, 256);
+  bin_pad_ = 1e-9 * std::max(x1 - x0, y1 - y0);
+  bin_y0_ = y0 - bin_pad_;
+  bin_h_ = std::max((y1 - y0 + 2 * bin_pad_) / static_cast<double>(nb), 1e-300);
+  segment_bins_.assign(nb, {});
+  bin_points_ = q.size();
+  for (std::size_t i = 0, j = q.size() - 1; i < q.size(); j = i++) {
+    const double lo = std::min(q[i].y(), q[j].y()) - bin_pad_, hi = std::max(q[i].y(), q[j].y()) + bin_pad_;
+    const auto b0 = static_cast<std::size_t>(std::clamp((lo - bin_y0_) / bin_h_, 0.0, static_cast<double>(nb - 1)));
+    const auto b1 = static_cast<std::size_t>(std::clamp((hi - bin_y0_) / bin_h_, 0.0, static_cast<double>(nb - 1)));
+    for (std::size_t b = b0; b <= b1; ++b) segment_bins_[b].push_back(static_cast<std::uint32_t>(i));
+  }
+}
+
+void StationVortices::segmentsAt(double y0, double y1, std::vector<std::uint32_t>& out) const {
+  out.clear();
+  if (segment_bins_.empty()) return;
+  const double nb = static_cast<double>(segment_bins_.size() - 1);
+  const auto b0 = static_cast<std::size_t>(std::clamp((std::min(y0, y1) - bin_pad_ - bin_y0_) / bin_h_, 0.0, nb));
+  const auto b1 = static_cast<std::size_t>(std::clamp((std::max(y0, y1) + bin_pad_ - bin_y0_) / bin_h_, 0.0, nb));
+  for (std::size_t b = b0; b <= b1; ++b) out.insert(out.end(), segment_bins_[b].begin(), segment_bins_[b].end());
+  if (b1 > b0) {
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+  }
 }
 
 void StationVortices::reflect(const SectionFlow& flow, const Contour* body, cplx from, cplx& to) const {
@@ -107,8 +133,26 @@ void StationVortices::reflect(const SectionFlow& flow, const Contour* body, cplx
   };
   if (body && !boxMisses(from, to)) {
     const auto& q = body->points;
+    // Only the segments of the move's heights, in the full loop's order: the same first crossing.
+    thread_local std::vector<std::uint32_t> cand;
+    const bool binned = !segment_bins_.empty() && bin_points_ == q.size();
+    auto segment = [&](std::uint32_t i) {
+      const std::size_t j = i == 0 ? q.size() - 1 : i - 1;
+      return std::pair<cplx, cplx>{cplx(q[j].x(), q[j].y()), cplx(q[i].x(), q[i].y())};
+    };
     for (int pass = 0; pass < 2; ++pass) {  // twice: a mirror can land across another segment
       if (boxMisses(from, to)) break;
+      if (binned) {
+        segmentsAt(from.imag(), to.imag(), cand);
+        for (std::uint32_t i : cand) {
+          const auto [a, b] = segment(i);
+          if (crosses(from, to, a, b)) {
+            to = mirror(to, a, b);
+            break;
+          }
+        }
+        continue;
+      }
       for (std::size_t i = 0, j = q.size() - 1; i < q.size(); j = i++) {
         const cplx a(q[j].x(), q[j].y()), b(q[i].x(), q[i].y());
         if (crosses(from, to, a, b)) {
@@ -117,7 +161,23 @@ void StationVortices::reflect(const SectionFlow& flow, const Contour* body, cplx
         }
       }
     }
-    if (!boxMisses(to, to) && inside(*body, to)) {
+    bool in = false;
+    if (!boxMisses(to, to)) {
+      if (binned) {
+        // The ray test over the segments of this height: the same parity as inside()'s full loop.
+        segmentsAt(to.imag(), to.imag(), cand);
+        for (std::uint32_t i : cand) {
+          const std::size_t j = i == 0 ? q.size() - 1 : i - 1;
+          if ((q[i].y() > to.imag()) != (q[j].y() > to.imag())) {
+            const double x = q[j].x() + (to.imag() - q[j].y()) / (q[i].y() - q[j].y()) * (q[i].x() - q[j].x());
+            if (to.real() < x) in = !in;
+          }
+        }
+      } else {
+        in = inside(*body, to);
+      }
+    }
+    if (in) {
       // The nearest segment's mirror.
       double best = 1e300;
       cplx m = to;

@@ -226,6 +226,14 @@ private:
   double field_tol_ = 0;
   double creation_offset_ = 1;
   cplx box_lo_ = 0, box_hi_ = 0;  // the bounding box of the body given to step()
+  // The body's segments by height (segment i joins points i - 1 and i): bin b lists, in increasing i,
+  // every segment whose y-range (widened by bin_pad_) meets the bin's. A move crosses, and a
+  // horizontal ray from a point meets, only segments whose y-range meets its own.
+  std::vector<std::vector<std::uint32_t>> segment_bins_;
+  double bin_y0_ = 0, bin_h_ = 1, bin_pad_ = 0;
+  std::size_t bin_points_ = 0;
+  // The candidate segments of the heights y0..y1, in increasing index (the order of the full loops).
+  void segmentsAt(double y0, double y1, std::vector<std::uint32_t>& out) const;
 };
 
 }  // namespace ssfsrvm::section::vortex

@@ -109,6 +109,34 @@ TEST(StationVortices, RepeatsBitForBitFromItsSeed) {
   EXPECT_TRUE(differs);
 }
 
+// Reflection keeps every blob out of the body (reflect tests only the body segments at the heights of
+// each move, from bins by height: the same first crossing and the same inside-parity as the loops over
+// all segments). A strong random walk (sqrt(2 nu dt) = 0.45 core a step) pushes many blobs at the wall.
+TEST(StationVortices, ReflectionKeepsEveryBlobOutOfTheBody) {
+  const Contour body = circleSection(0.14, 0, 1024);
+  auto vort = std::make_shared<vortex::StationVortices>(1e-3, 0.01, 1000, 3);
+  vort->setCentre({0, -0.07});
+  const SectionFlow flow(&body, ssfsrvm::test::circleTank(), vort);
+  const Eigen::VectorXd phi = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(flow.surfaceSize()));
+  for (int i = 0; i < 12; ++i) vort->step(flow, phi, Vec3d(0, 0, 1.0), &body, 1e-2);
+  auto inBody = [&](cplx p) {  // the ray test over every segment
+    bool in = false;
+    const auto& q = body.points;
+    for (std::size_t i = 0, j = q.size() - 1; i < q.size(); j = i++)
+      if ((q[i].y() > p.imag()) != (q[j].y() > p.imag()) &&
+          p.real() < q[j].x() + (p.imag() - q[j].y()) / (q[i].y() - q[j].y()) * (q[i].x() - q[j].x()))
+        in = !in;
+    return in;
+  };
+  ASSERT_GT(vort->positions().size(), 500u);
+  std::size_t near = 0;
+  for (cplx p : vort->positions()) {
+    EXPECT_FALSE(inBody(p)) << p;
+    near += std::abs(p) < 0.14 + 0.005;
+  }
+  EXPECT_GT(near, 50u);  // the walk did bring blobs to the wall
+}
+
 namespace {
 SectionFlow halfCircleFlow() {
   const Contour body = circleSection(0.14, 0, 1024);
