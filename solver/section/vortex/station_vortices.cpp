@@ -32,15 +32,17 @@ bool crosses(std::complex<double> p0, std::complex<double> p1, std::complex<doub
   return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
 }
 
+// Does the ray from p toward +x cross segment i (points i - 1 to i)?
+bool rayCrosses(const Contour& loop, std::size_t i, std::complex<double> p) {
+  const auto& q = loop.points;
+  const std::size_t j = i == 0 ? q.size() - 1 : i - 1;
+  if ((q[i].y() > p.imag()) == (q[j].y() > p.imag())) return false;
+  return p.real() < q[j].x() + (p.imag() - q[j].y()) / (q[i].y() - q[j].y()) * (q[i].x() - q[j].x());
+}
+
 bool inside(const Contour& loop, std::complex<double> p) {
   bool in = false;
-  const auto& q = loop.points;
-  for (std::size_t i = 0, j = q.size() - 1; i < q.size(); j = i++) {
-    if ((q[i].y() > p.imag()) != (q[j].y() > p.imag())) {
-      const double x = q[j].x() + (p.imag() - q[j].y()) / (q[i].y() - q[j].y()) * (q[i].x() - q[j].x());
-      if (p.real() < x) in = !in;
-    }
-  }
+  for (std::size_t i = 0; i < loop.points.size(); ++i) in ^= rayCrosses(loop, i, p);
   return in;
 }
 }  // namespace
@@ -133,27 +135,20 @@ void StationVortices::reflect(const SectionFlow& flow, const Contour* body, cplx
   };
   if (body && !boxMisses(from, to)) {
     const auto& q = body->points;
-    // Only the segments of the move's heights, in the full loop's order: the same first crossing.
+    // Only the segments of the move's heights, in the full loop's order: the same first crossing and
+    // the same inside parity as loops over all segments (bins from setBodyBox; all when they are stale).
     thread_local std::vector<std::uint32_t> cand;
     const bool binned = !segment_bins_.empty() && bin_points_ == q.size();
-    auto segment = [&](std::uint32_t i) {
-      const std::size_t j = i == 0 ? q.size() - 1 : i - 1;
-      return std::pair<cplx, cplx>{cplx(q[j].x(), q[j].y()), cplx(q[i].x(), q[i].y())};
+    auto candidates = [&](double y0, double y1) {
+      if (binned) return segmentsAt(y0, y1, cand);
+      cand.resize(q.size());
+      for (std::uint32_t i = 0; i < cand.size(); ++i) cand[i] = i;
     };
     for (int pass = 0; pass < 2; ++pass) {  // twice: a mirror can land across another segment
       if (boxMisses(from, to)) break;
-      if (binned) {
-        segmentsAt(from.imag(), to.imag(), cand);
-        for (std::uint32_t i : cand) {
-          const auto [a, b] = segment(i);
-          if (crosses(from, to, a, b)) {
-            to = mirror(to, a, b);
-            break;
-          }
-        }
-        continue;
-      }
-      for (std::size_t i = 0, j = q.size() - 1; i < q.size(); j = i++) {
+      candidates(from.imag(), to.imag());
+      for (std::uint32_t i : cand) {
+        const std::size_t j = i == 0 ? q.size() - 1 : i - 1;
         const cplx a(q[j].x(), q[j].y()), b(q[i].x(), q[i].y());
         if (crosses(from, to, a, b)) {
           to = mirror(to, a, b);
@@ -163,19 +158,8 @@ void StationVortices::reflect(const SectionFlow& flow, const Contour* body, cplx
     }
     bool in = false;
     if (!boxMisses(to, to)) {
-      if (binned) {
-        // The ray test over the segments of this height: the same parity as inside()'s full loop.
-        segmentsAt(to.imag(), to.imag(), cand);
-        for (std::uint32_t i : cand) {
-          const std::size_t j = i == 0 ? q.size() - 1 : i - 1;
-          if ((q[i].y() > to.imag()) != (q[j].y() > to.imag())) {
-            const double x = q[j].x() + (to.imag() - q[j].y()) / (q[i].y() - q[j].y()) * (q[i].x() - q[j].x());
-            if (to.real() < x) in = !in;
-          }
-        }
-      } else {
-        in = inside(*body, to);
-      }
+      candidates(to.imag(), to.imag());
+      for (std::uint32_t i : cand) in ^= rayCrosses(*body, i, to);
     }
     if (in) {
       // The nearest segment's mirror.
