@@ -400,6 +400,7 @@ public:
   }
 
   std::size_t blobCount() const override { return vortices_ ? vortices_->positions().size() : 0; }
+  vortex::StationVortices* vortices() { return vortices_.get(); }
 
   void save(CheckpointWriter& w) const override {
     w.tag("flow-station");
@@ -495,5 +496,10 @@ private:
 }  // namespace
 
 std::unique_ptr<StationModel> makeFlowStation(const StationSpec& spec) { return std::make_unique<FlowStation>(spec); }
+
+vortex::StationVortices* flowStationVortices(StationModel& m) {
+  auto* f = dynamic_cast<FlowStation*>(&m);
+  return f ? f->vortices() : nullptr;
+}
 
 }  // namespace ssfsrvm::section

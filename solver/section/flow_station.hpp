@@ -68,4 +68,11 @@ struct StationSpec {
 
 std::unique_ptr<StationModel> makeFlowStation(const StationSpec& spec);
 
+namespace vortex {
+class StationVortices;
+}
+// The vortices of a viscous flow station (nullptr: inviscid, another model, or no body yet), for
+// diagnostics and tests.
+vortex::StationVortices* flowStationVortices(StationModel& m);
+
 }  // namespace ssfsrvm::section

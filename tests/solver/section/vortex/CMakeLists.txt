@@ -34,3 +34,8 @@ target_link_libraries(bench_oscillating_cylinder PRIVATE ssfsrvm_solver ssfsrvm_
 # The plate's Cd over KC (not a test; `--target bench_oscillating_plate`).
 add_executable(bench_oscillating_plate EXCLUDE_FROM_ALL bench_oscillating_plate.cpp)
 target_link_libraries(bench_oscillating_plate PRIVATE ssfsrvm_solver ssfsrvm_warnings)
+
+# One flow station in a prescribed roll while its section deforms as a passing hull's does: the
+# viscous forward-speed load against the inviscid one (not a test; `--target bench_deforming_roll`).
+add_executable(bench_deforming_roll EXCLUDE_FROM_ALL bench_deforming_roll.cpp)
+target_link_libraries(bench_deforming_roll PRIVATE ssfsrvm_solver ssfsrvm_warnings)
