@@ -463,9 +463,15 @@ void addSectionCommand(CLI::App& app, Runner& run) {
   cc->add_option("--core", cs.core, "Blob core radius in R (0: the panel length)")->capture_default_str();
   cc->add_option("--window", cs.window, "Width in T of the central difference of the impulse")->capture_default_str();
   cc->add_option("--t-step", cs.t_step, "Output grid step in T")->capture_default_str();
+  static std::string cyl_layer = "blobs";
+  cc->add_option("--wall-layer", cyl_layer,
+                 "Wall layer: blobs (the created row one panel off the wall) or sheets (Chorin's vortex sheets, "
+                 "delta_L = 4 sqrt(2 nu dt))")
+      ->capture_default_str();
   cc->add_flag("--json", cjson, "Print JSON (T, cd_mean, cd_std, parameters, circulation budget)");
   cc->callback([&run] {
     run = [] {
+      cs.wall_sheets = section::vortex::parseWallLayer(cyl_layer, "--wall-layer") == section::vortex::WallLayer::Sheets;
       if (cs.panels != 0 && (cs.panels < 8 || cs.panels % 2))
         throw InputError("--panels", fmt::format("must be even and at least 8 (or 0), got {}", cs.panels));
       if (cs.dt < 0) throw InputError("--dt", fmt::format("must be positive (or 0), got {}", cs.dt));
@@ -485,14 +491,17 @@ void addSectionCommand(CLI::App& app, Runner& run) {
         j["core"] = r.core;
         j["nu"] = r.nu;
         j["blobs_end"] = r.blobs_end;
+        j["wall_layer"] = cyl_layer;
+        j["sheets_end"] = r.sheets_end;
+        j["sheet_thickness"] = r.sheet_thickness;
         j["circulation_residual"] = r.budget_residual;
         j["circulation_created_abs"] = r.created_abs;
         j["seconds"] = r.seconds;
         std::cout << j.dump(2) << "\n";
       } else {
-        fmt::print("impulsive cylinder Re {}: {} seeds, {} panels, dt {} R/U, core {:.4g} R, {} blobs at the end, "
-                   "circulation residual {:.2g} m^2/s, {:.1f} s\n",
-                   cs.re, cs.seeds, r.panels, r.dt, r.core, r.blobs_end, r.budget_residual, r.seconds);
+        fmt::print("impulsive cylinder Re {}: {} seeds, {} panels, dt {} R/U, core {:.4g} R, wall layer {}, {} blobs and {} sheets "
+                   "at the end, circulation residual {:.2g} m^2/s, {:.1f} s\n",
+                   cs.re, cs.seeds, r.panels, r.dt, r.core, cyl_layer, r.blobs_end, r.sheets_end, r.budget_residual, r.seconds);
         fmt::print("{:>6} {:>9} {:>9}\n", "T", "cd_mean", "cd_std");
         for (std::size_t i = 0; i < r.T.size(); ++i) fmt::print("{:6.2f} {:9.4f} {:9.4f}\n", r.T[i], r.cd_mean[i], r.cd_std[i]);
       }
@@ -519,9 +528,15 @@ void addSectionCommand(CLI::App& app, Runner& run) {
   oc->add_option("--first-seed", os.first_seed, "First seed")->capture_default_str();
   oc->add_option("--bins", os.bins, "Phase bins per period (must divide the steps per period)")->capture_default_str();
   oc->add_option("--window", os.window, "Window of the impulse slope, in periods")->capture_default_str();
+  static std::string osc_layer = "blobs";
+  oc->add_option("--wall-layer", osc_layer,
+                 "Wall layer: blobs (the created row one panel off the wall) or sheets (Chorin's vortex sheets, "
+                 "delta_L = 4 sqrt(2 nu dt))")
+      ->capture_default_str();
   oc->add_flag("--json", ojson, "Print JSON (phase, cd, cd_impulse, Morison fits, parameters)");
   oc->callback([&run] {
     run = [] {
+      os.wall_sheets = section::vortex::parseWallLayer(osc_layer, "--wall-layer") == section::vortex::WallLayer::Sheets;
       const section::vortex::OscillatingCylinderResult r = section::vortex::runOscillatingCylinder(os);
       if (ojson) {
         nlohmann::json j;
@@ -531,6 +546,7 @@ void addSectionCommand(CLI::App& app, Runner& run) {
         j["morison_cd"] = r.morison_cd, j["morison_cm"] = r.morison_cm, j["impulse_cd"] = r.impulse_cd, j["impulse_cm"] = r.impulse_cm;
         j["viscous_cd"] = r.viscous_cd, j["viscous_cm"] = r.viscous_cm;
         j["nu"] = r.nu, j["dt"] = r.dt, j["core"] = r.core, j["blobs_end"] = r.blobs_end;
+        j["wall_layer"] = osc_layer, j["sheets_end"] = r.sheets_end;
         j["circulation_residual"] = r.budget_residual, j["seconds"] = r.seconds;
         std::cout << j.dump(2) << "\n";
       } else {

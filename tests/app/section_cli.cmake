@@ -54,3 +54,21 @@ else()
 endif()
 expect_bad(section_cylinder_panels "--panels: must be even" section cylinder --re 550 --panels 33)
 expect_bad(section_cylinder_re "--re: must be positive" section cylinder --re -5)
+
+# `section cylinder --wall-layer sheets`: the sheet layer runs, says so in the JSON and keeps Kelvin.
+execute_process(COMMAND ${EXE} section cylinder --re 550 --t-end 1.5 --seeds 1 --panels 64 --dt 0.05 --t-step 0.5 --wall-layer sheets --json
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(SEND_ERROR "section cylinder --wall-layer sheets: exit code ${rc}: ${err}")
+else()
+  string(JSON layer GET "${out}" wall_layer)
+  string(JSON sheet_count GET "${out}" sheets_end)
+  string(JSON residual GET "${out}" circulation_residual)
+  # CMake compares no floats: a residual below 1e-10 in magnitude prints as 0.0 or with an exponent e-10 and down.
+  string(REGEX MATCH "(^-?0\\.0$)|(e-(1[0-9]|[2-9][0-9]|[1-9][0-9][0-9])$)" small "${residual}")
+  if(NOT layer MATCHES "^sheets$" OR sheet_count LESS 1 OR NOT small)
+    message(SEND_ERROR "section cylinder --wall-layer sheets: wall_layer ${layer}, ${sheet_count} sheets, residual ${residual}")
+  endif()
+endif()
+expect_bad(section_cylinder_layer "--wall-layer: .*must be \"blobs\" or \"sheets\"" section cylinder --re 550 --wall-layer sheet)
+expect_bad(section_oscillating_layer "--wall-layer: .*must be \"blobs\" or \"sheets\"" section oscillating-cylinder --wall-layer none)

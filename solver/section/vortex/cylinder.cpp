@@ -24,19 +24,23 @@ CylinderResult runImpulsiveCylinder(const CylinderSpec& c) {
   s.nu = r.nu;
   s.dt = r.dt;
   s.core = c.core;
+  s.wall_sheets = c.wall_sheets;
+  if (!(c.sheet_walks > 0)) throw InputError("sheet thickness", fmt::format("must be a positive number of walk lengths ({})", c.sheet_walks));
+  s.sheet_thickness = c.sheet_walks * std::sqrt(2 * r.nu * r.dt);
   const int steps = static_cast<int>(std::lround(c.t_end / r.dt));
   const int half = std::max(1, static_cast<int>(std::lround(0.5 * c.window / r.dt)));
   for (double T = c.t_step; T + half * r.dt <= c.t_end + 1e-9; T += c.t_step) r.T.push_back(T);
-  std::vector<std::vector<double>> cd(r.T.size());
-  double blobs = 0;
+  std::vector<std::vector<double>> cd(r.T.size()), cdv(r.T.size());
+  double blobs = 0, sheets = 0;
   for (int k = 0; k < c.seeds; ++k) {
     s.seed = c.first_seed + static_cast<std::uint64_t>(k);
     MappedRvm m(s);
     r.core = m.core();
-    std::vector<double> ix{0.0};
+    std::vector<double> ix{0.0}, fv;  // fv[n]: the vortex force at t = n dt (after step n + 1's creation)
     for (int n = 0; n < steps; ++n) {
       m.step(cplx(-1, 0), cplx(-1, 0));
       ix.push_back(m.impulse().real());
+      fv.push_back(m.vortexForce().real());
     }
     for (std::size_t g = 0; g < r.T.size(); ++g) {
       const int n = static_cast<int>(std::lround(r.T[g] / r.dt));
@@ -49,20 +53,30 @@ CylinderResult runImpulsiveCylinder(const CylinderSpec& c) {
         st += tq, si += iq, stt += tq * tq, sti += tq * iq;
       }
       cd[g].push_back(-(cnt * sti - st * si) / (cnt * stt - st * st));
+      double f = 0;
+      for (int q = a; q < b; ++q) f += fv[static_cast<std::size_t>(q)];
+      cdv[g].push_back(f / (b - a));
     }
     blobs += static_cast<double>(m.size());
+    sheets += static_cast<double>(m.sheetCount());
+    r.sheet_thickness = m.sheetThickness();
     r.budget_residual = std::max(r.budget_residual, std::abs(m.budget().residual()));
     if (k == 0) r.created_abs = m.budget().created_abs;
   }
-  for (auto& v : cd) {
-    double mean = 0, var = 0;
-    for (double x : v) mean += x;
-    mean /= static_cast<double>(v.size());
-    for (double x : v) var += (x - mean) * (x - mean);
-    r.cd_mean.push_back(mean);
-    r.cd_std.push_back(v.size() > 1 ? std::sqrt(var / static_cast<double>(v.size() - 1)) : 0.0);
-  }
+  auto meanStd = [](const std::vector<std::vector<double>>& per_t, std::vector<double>& mean_out, std::vector<double>& std_out) {
+    for (const auto& v : per_t) {
+      double mean = 0, var = 0;
+      for (double x : v) mean += x;
+      mean /= static_cast<double>(v.size());
+      for (double x : v) var += (x - mean) * (x - mean);
+      mean_out.push_back(mean);
+      std_out.push_back(v.size() > 1 ? std::sqrt(var / static_cast<double>(v.size() - 1)) : 0.0);
+    }
+  };
+  meanStd(cd, r.cd_mean, r.cd_std);
+  meanStd(cdv, r.cd_vortex_mean, r.cd_vortex_std);
   r.blobs_end = static_cast<std::size_t>(blobs / c.seeds);
+  r.sheets_end = static_cast<std::size_t>(sheets / c.seeds);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

@@ -21,6 +21,14 @@ MappedRvm::MappedRvm(const MappedRvmSpec& spec) : s_(spec), R_(spec.radius), wal
   if (spec.panels < 8 || spec.panels % 2) throw InputError("vortex body", fmt::format("panels must be even and >= 8 ({})", spec.panels));
   if (!(spec.dt > 0)) throw InputError("vortex body", fmt::format("dt must be positive ({})", spec.dt));
   if (!(spec.nu >= 0)) throw InputError("vortex body", fmt::format("nu must be >= 0 ({})", spec.nu));
+  if (spec.wall_sheets) {
+    if (spec.shape != MappedShape::Circle) throw InputError("vortex body", "the wall layer of sheets is for the circle only (not the plate)");
+    if (!(spec.nu > 0) || !spec.diffuse) throw InputError("vortex body", fmt::format("the wall layer of sheets needs diffusion (nu {})", spec.nu));
+    if (spec.sheet_split < 1) throw InputError("vortex body", fmt::format("sheet_split must be >= 1 ({})", spec.sheet_split));
+    if (spec.sheet_thickness < 0) throw InputError("vortex body", fmt::format("sheet_thickness must be >= 0 ({})", spec.sheet_thickness));
+    chain_ = WallChain::circle(R_, spec.panels);
+    sheets_ = WallSheets(spec.nu, spec.sheet_thickness > 0 ? spec.sheet_thickness : 4 * std::sqrt(2 * spec.nu * spec.dt));
+  }
   core_ = spec.core > 0 ? spec.core : 2 * kPi * R_ / spec.panels;
   const int N = spec.panels;
   const double dth = 2 * kPi / N;
@@ -66,13 +74,30 @@ std::vector<cplx> MappedRvm::positions() const {
   return z;
 }
 
+cplx MappedRvm::onCircle(double arc, double height) const { return (R_ + height) * std::exp(I * (arc / R_)); }
+
+cplx MappedRvm::sheetZeta(std::size_t j) const { return onCircle(sheets_.arcs()[j], sheets_.heights()[j]); }
+
+std::vector<cplx> MappedRvm::sheetPositions() const {
+  std::vector<cplx> z;
+  for (std::size_t j = 0; j < sheets_.size(); ++j) z.push_back(sheetZeta(j));
+  return z;
+}
+
 cplx MappedRvm::impulse() const {
   // Dipole moment at infinity of the blobs and their images: z ~ zeta there, so the zeta positions.
+  // A sheet counts as a blob at its height (with its image): about 2 y Gamma, none at the wall.
   double ix = 0, iy = 0;
   for (std::size_t j = 0; j < zeta_.size(); ++j) {
     const cplx d = zeta_[j] - R_ * R_ / std::conj(zeta_[j]);
     ix += gamma_[j] * d.imag();
     iy -= gamma_[j] * d.real();
+  }
+  for (std::size_t j = 0; j < sheets_.size(); ++j) {
+    const cplx z = sheetZeta(j), d = z - R_ * R_ / std::conj(z);
+    const double g = sheets_.strengths()[j] * sheets_.lengths()[j];
+    ix += g * d.imag();
+    iy -= g * d.real();
   }
   return {ix, iy};
 }
@@ -139,8 +164,81 @@ std::vector<cplx> MappedRvm::velocityAt(const std::vector<cplx>& z, cplx w_inf) 
 
 void MappedRvm::step(cplx v0, cplx v1) {
   const double dt = s_.dt;
+  // 1. Creation: the blob row one panel off the wall, or sheets at the wall.
+  if (s_.wall_sheets)
+    createSheets(v0);
+  else
+    createBlobRow(v0);
+  // 2. Convection, Heun, in the physical plane.
+  const std::size_t n = zeta_.size();
+  std::vector<cplx> z0(n), zs(n), zetas(n), w1, w2, dummy;
+  velocities(-std::conj(v0), zeta_, w1, {}, dummy);
+  recordVortexForce(w1, -std::conj(v0));
+  for (std::size_t j = 0; j < n; ++j) {
+    z0[j] = map(zeta_[j]);
+    zs[j] = z0[j] + dt * std::conj(w1[j]);
+    zetas[j] = inverse(zs[j], zeta_[j]);
+  }
+  velocities(-std::conj(v1), zetas, w2, {}, dummy);
+  for (std::size_t j = 0; j < n; ++j) {
+    const cplx zn = z0[j] + 0.5 * dt * std::conj(w1[j] + w2[j]);
+    zeta_[j] = inverse(zn, zetas[j]);
+  }
+  // 3-4. Diffusion with reflection.
+  if (s_.diffuse && s_.nu > 0) {
+    const double sig = std::sqrt(2 * s_.nu * dt);
+    for (std::size_t j = 0; j < n; ++j) {
+      double a, b;
+      walk_.normal2(a, b);
+      const cplx z = map(zeta_[j]) + sig * cplx(a, b);
+      zeta_[j] = inverse(z, zeta_[j]);
+    }
+  }
+  if (s_.wall_sheets) {
+    // The sheets move and walk after the blobs' draws; those above delta_L join the blobs (moved already).
+    std::vector<SheetRelease> out;
+    budget_.removed += sheets_.move(chain_, sheet_u_, sheet_v_, dt, walk_, out);
+    for (const SheetRelease& r : out) zeta_.push_back(onCircle(r.arc, r.height)), gamma_.push_back(r.circulation);
+  }
+  t_ += dt;
+  ++steps_;
+  // 5. Population control.
+  if (s_.merge_every > 0 && steps_ % s_.merge_every == 0) merge();
+  budget_.blobs_total = sheets_.circulation();
+  for (double g : gamma_) budget_.blobs_total += g;
+}
+
+void MappedRvm::createSheets(cplx v0) {
   const int N = s_.panels;
-  // 1. Creation off the wall from the slip of the present state (body frame: the wall is at rest).
+  std::vector<cplx> wb, ww;
+  velocities(-std::conj(v0), zeta_, wb, mid_, ww, false);
+  double existing = sheets_.circulation();
+  for (double g : gamma_) existing += g;
+  const auto defect = sheets_.wallDefect(chain_);
+  std::vector<double> U(static_cast<std::size_t>(N));
+  double left = 0;  // the circulation the panels' slips would create
+  for (int k = 0; k < N; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    U[kk] = (ww[kk] * (I * mid_[kk] / R_)).real();
+    sheet_cap_ = std::max(sheet_cap_, std::abs(U[kk]) / s_.sheet_split);
+    left += (U[kk] - defect[kk]) * chain_.length(kk);
+  }
+  // Kelvin: a uniform slip correction so that blobs + sheets total zero after the creation (the
+  // continuum's circulation of the outer slip is minus the blobs' through the images).
+  const double corr = (-existing - left) / chain_.arc.back();
+  for (double& u : U) u += corr;
+  budget_.correction += std::abs(corr) * chain_.arc.back();
+  const std::size_t first = sheets_.size();
+  if (sheet_cap_ > 0) budget_.created += sheets_.create(chain_, U, sheet_cap_);
+  for (std::size_t j = first; j < sheets_.size(); ++j) budget_.created_abs += std::abs(sheets_.strengths()[j] * sheets_.lengths()[j]);
+  creation_impulse_ = 0;  // made at the wall (y = 0)
+  sheet_omega_ = sheets_.wallVorticity(chain_, s_.dt);
+  sheets_.velocities(chain_, U, sheet_u_, sheet_v_);
+}
+
+void MappedRvm::createBlobRow(cplx v0) {
+  const int N = s_.panels;
+  // Creation off the wall from the slip of the present state (body frame: the wall is at rest).
   // A row of Gaussian blobs (core delta_zeta) at height h over the wall with its images gives the
   // wall a velocity jump of gamma erf(h / delta) (the fraction of the smeared sheet above the wall,
   // doubled by the images): the sheet rule Gamma = u_s ds (counter-clockwise tangent, fluid outside)
@@ -200,37 +298,6 @@ void MappedRvm::step(cplx v0, cplx v1) {
     const cplx d = zeta_[j] - R_ * R_ / std::conj(zeta_[j]);
     creation_impulse_ += gamma_[j] * cplx(d.imag(), -d.real());
   }
-  // 2. Convection, Heun, in the physical plane.
-  const std::size_t n = zeta_.size();
-  std::vector<cplx> z0(n), zs(n), zetas(n), w1, w2, dummy;
-  velocities(-std::conj(v0), zeta_, w1, {}, dummy);
-  recordVortexForce(w1, -std::conj(v0));
-  for (std::size_t j = 0; j < n; ++j) {
-    z0[j] = map(zeta_[j]);
-    zs[j] = z0[j] + dt * std::conj(w1[j]);
-    zetas[j] = inverse(zs[j], zeta_[j]);
-  }
-  velocities(-std::conj(v1), zetas, w2, {}, dummy);
-  for (std::size_t j = 0; j < n; ++j) {
-    const cplx zn = z0[j] + 0.5 * dt * std::conj(w1[j] + w2[j]);
-    zeta_[j] = inverse(zn, zetas[j]);
-  }
-  // 3-4. Diffusion with reflection.
-  if (s_.diffuse && s_.nu > 0) {
-    const double sig = std::sqrt(2 * s_.nu * dt);
-    for (std::size_t j = 0; j < n; ++j) {
-      double a, b;
-      walk_.normal2(a, b);
-      const cplx z = map(zeta_[j]) + sig * cplx(a, b);
-      zeta_[j] = inverse(z, zeta_[j]);
-    }
-  }
-  t_ += dt;
-  ++steps_;
-  // 5. Population control.
-  if (s_.merge_every > 0 && steps_ % s_.merge_every == 0) merge();
-  budget_.blobs_total = 0;
-  for (double g : gamma_) budget_.blobs_total += g;
 }
 
 void MappedRvm::recordVortexForce(const std::vector<cplx>& w, cplx) {
@@ -248,6 +315,14 @@ void MappedRvm::recordVortexForce(const std::vector<cplx>& w, cplx) {
     vortex_lamb_ += iw;
     fx -= (iw * dfX(ex, zeta_[j]) / dz).real();
     fy -= (iw * dfX(ey, zeta_[j]) / dz).real();
+  }
+  for (std::size_t j = 0; j < sheets_.size(); ++j) {
+    // A sheet with its Prandtl velocity u t + v n (body frame) at its own position (circle: z' = 1).
+    const cplx z = sheetZeta(j), e = z / std::abs(z);
+    const cplx iw = I * (sheet_u_[j] * (I * e) + sheet_v_[j] * e) * (sheets_.strengths()[j] * sheets_.lengths()[j]);
+    vortex_lamb_ += iw;
+    fx -= (iw * dfX(ex, z)).real();
+    fy -= (iw * dfX(ey, z)).real();
   }
   // Viscous term -nu oint omega t . (grad X - e) ds: t ds = dz, t . grad X ds = Re(f_X' dzeta) (finite
   // at the tips); the wall vorticity from the blobs' kernels at the panel midpoints, each blob with
@@ -268,6 +343,7 @@ void MappedRvm::recordVortexForce(const std::vector<cplx>& w, cplx) {
       double om = 0;
       for (std::size_t j = 0; j < zb.size(); ++j)
         om += gamma_[j / 2] * std::exp(-std::norm(zm - zb[j]) / (core_ * core_)) / (kPi * core_ * core_);
+      if (s_.wall_sheets) om += sheet_omega_[static_cast<std::size_t>(k)];
       vx -= s_.nu * om * ((dfX(ex, m) * dzeta).real() - (dzw * std::conj(ex)).real());
       vy -= s_.nu * om * ((dfX(ey, m) * dzeta).real() - (dzw * std::conj(ey)).real());
     }

@@ -48,12 +48,26 @@
 // F = vortexForce() - m_a dV/dt. In 2-D, (omega x u) . grad X = Re(i omega conj(w) w_X) with w,
 // w_X the complex velocities (u - i v); X_k in the circle plane:
 // f_X = w_inf zeta + conj(w_inf) R^2 / zeta - w_inf z(zeta), w_inf = -conj(e_k).
+//
+// Opt-in wall layer of vortex sheets (wall_sheets = true; circle only): Chorin's layer of
+// wall_sheets.hpp on the closed chain of the circle's N panels instead of the created blob row.
+// Step 1 then creates sheets at the wall (y = 0) for each panel's slip left by the outer flow and the
+// sheets already there (with a uniform correction so that blobs + sheets total zero: Kelvin), the
+// largest sheet strength the largest slip met so far / sheet_split; the sheets move with their
+// Prandtl velocities (the outer flow does not see them) and walk N(0, 2 nu dt) normal to the wall
+// after the blobs' walk, and leave as blobs (Gamma = xi l, at (R + y) e^{i theta}) above delta_L =
+// sheet_thickness (0: 4 sqrt(2 nu dt), the station's rule). Loads: a sheet at angle theta and height
+// y counts in the impulse as a blob there (with its image: d = (R + y - R^2 / (R + y)) e^{i theta},
+// about 2 y Gamma: created at the wall it adds none, so there is no creation jump), in the vortex force
+// with its Prandtl velocity u t + v n, and in the viscous term by its wall vorticity (diffused one more
+// step with its mirror image, WallSheets::wallVorticity). budget().blobs_total counts the sheets.
 #include <Eigen/Dense>
 #include <complex>
 #include <cstdint>
 #include <vector>
 
 #include "solver/section/vortex/random_walk.hpp"
+#include "solver/section/vortex/wall_sheets.hpp"
 
 namespace ssfsrvm::section::vortex {
 
@@ -74,6 +88,9 @@ struct MappedRvmSpec {
   double merge_cell = 1.0;      // merge cell side in cores
   int merge_every = 5;          // steps
   double remove_beyond = 60.0;  // |z| > remove_beyond R
+  bool wall_sheets = false;     // the wall layer: false the blob row, true vortex sheets (circle only; above)
+  double sheet_thickness = 0;   // m, delta_L; 0: 4 sqrt(2 nu dt)
+  int sheet_split = 8;          // sheets per panel at the largest slip met so far (as the station's)
 };
 
 // Circulation bookkeeping (m^2/s), signed sums: blobs_total = created - removed (the created
@@ -96,7 +113,11 @@ public:
   void step(cplx v0, cplx v1);
   double time() const { return t_; }
   cplx impulse() const;
-  std::size_t size() const { return zeta_.size(); }
+  std::size_t size() const { return zeta_.size(); }  // blobs (sheets: sheetCount())
+  std::size_t sheetCount() const { return sheets_.size(); }
+  double sheetCirculation() const { return sheets_.circulation(); }
+  double sheetThickness() const { return sheets_.thickness(); }
+  std::vector<cplx> sheetPositions() const;  // physical, body frame: (R + y) e^{i theta}
   std::vector<cplx> positions() const;            // physical, body frame
   const std::vector<double>& circulations() const { return gamma_; }
   const CirculationBudget& budget() const { return budget_; }
@@ -129,10 +150,14 @@ private:
   // w at the blobs (physical) and the zeta-plane w at `wall` points.
   void velocities(cplx w_inf, const std::vector<cplx>& zeta, std::vector<cplx>& w_blobs,
                   const std::vector<cplx>& wall, std::vector<cplx>& w_wall, bool at_blobs = true) const;
+  void createBlobRow(cplx v0);
+  void createSheets(cplx v0);
   void merge();
   // The vortex force of the present blobs with velocities w (physical, body frame).
   void recordVortexForce(const std::vector<cplx>& w, cplx w_inf);
   double zetaCore(cplx zeta) const;
+  cplx sheetZeta(std::size_t j) const;  // the circle-plane position of sheet j
+  cplx onCircle(double arc, double height) const;
 
   std::vector<cplx> mid_, birth_;                     // wall collocation points, creation points (zeta)
   MappedRvmSpec s_;
@@ -144,6 +169,10 @@ private:
   double t_ = 0;
   long steps_ = 0;
   cplx vortex_force_ = 0, vortex_force_viscous_ = 0, vortex_lamb_ = 0, creation_impulse_ = 0;
+  WallChain chain_;                                // the circle's panels (sheets only)
+  WallSheets sheets_;
+  double sheet_cap_ = 0;                           // largest sheet strength
+  std::vector<double> sheet_u_, sheet_v_, sheet_omega_;  // after the last creation
 };
 
 }  // namespace ssfsrvm::section::vortex

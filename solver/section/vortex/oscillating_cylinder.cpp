@@ -60,6 +60,7 @@ OscillatingCylinderResult runOscillatingCylinder(const OscillatingCylinderSpec& 
   s.panels = p.panels;
   s.nu = U * D / p.re;
   s.dt = period / spp;
+  s.wall_sheets = p.wall_sheets;
   OscillatingCylinderResult r;
   r.nu = s.nu, r.dt = s.dt;
   auto vel = [&](double t) { return -U * std::cos(omega * t); };
@@ -72,7 +73,7 @@ OscillatingCylinderResult runOscillatingCylinder(const OscillatingCylinderSpec& 
   const int steps = p.cycles * spp + half, first = (p.cycles - p.analysis) * spp, last = p.cycles * spp;
   const int rows = p.seeds * (last - first);
   MorisonFit fit(rows), fit_vortex(rows), fit_viscous(rows);
-  double blobs = 0;
+  double blobs = 0, sheets = 0;
   for (std::size_t k = 0; k < seeds; ++k) {
     s.seed = p.first_seed + k;
     MappedRvm m(s);
@@ -114,6 +115,7 @@ OscillatingCylinderResult runOscillatingCylinder(const OscillatingCylinderSpec& 
     for (double& v : seed_cd[k]) v /= samples;
     for (double& v : seed_vortex[k]) v /= samples;
     blobs += static_cast<double>(m.size());
+    sheets += static_cast<double>(m.sheetCount());
     r.budget_residual = std::max(r.budget_residual, std::abs(m.budget().residual()));
   }
   // Bins are centred on the mean phase of their steps (the forces are sampled at the step starts).
@@ -126,6 +128,7 @@ OscillatingCylinderResult runOscillatingCylinder(const OscillatingCylinderSpec& 
   const Eigen::Vector2d c = fit.solve(), cv = fit_vortex.solve(), cw = fit_viscous.solve();
   r.impulse_cd = c(0), r.impulse_cm = c(1), r.morison_cd = cv(0), r.morison_cm = cv(1), r.viscous_cd = cw(0), r.viscous_cm = cw(1);
   r.blobs_end = static_cast<std::size_t>(blobs / p.seeds);
+  r.sheets_end = static_cast<std::size_t>(sheets / p.seeds);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

@@ -30,6 +30,7 @@ struct OscillatingCylinderSpec {
   std::uint64_t first_seed = 1;
   int bins = 50;
   double window = 0.05;  // periods, for dI*/dt
+  bool wall_sheets = false;  // the wall layer: the blob row (false) or vortex sheets (mapped_rvm.hpp)
 };
 
 struct OscillatingCylinderResult {
@@ -42,6 +43,7 @@ struct OscillatingCylinderResult {
   double morison_cd = 0, morison_cm = 0, viscous_cd = 0, viscous_cm = 0, impulse_cd = 0, impulse_cm = 0;
   double nu = 0, dt = 0, core = 0;
   std::size_t blobs_end = 0;     // mean over seeds
+  std::size_t sheets_end = 0;    // mean over seeds (the sheet layer)
   double budget_residual = 0;    // largest |residual| over seeds (U D)
   double seconds = 0;
 };

@@ -29,6 +29,8 @@
 // Blobs that come within delta_L of the wall stay blobs (not turned back into sheets): their cores
 // (one panel length) span the layer and the reflection keeps them in the fluid; circulation is kept
 // either way.
+// A closed chain (WallChain::circle: the whole wall of a body in open water, MappedRvm) is periodic in
+// s: sheets move round it, the sums see across s = 0, and it has no ends, no corners and no band.
 #include <complex>
 #include <cstdint>
 #include <vector>
@@ -47,9 +49,14 @@ struct WallChain {
   std::vector<cplx> tangent;    // per panel, unit
   std::vector<bool> creates;    // per panel: carries sheets (below the shear-free band)
   std::vector<bool> corner;     // per node: a convex corner that sheets leave at (interior nodes only)
+  bool closed = false;          // periodic in s with period arc.back() (node.back() is node.front())
   // band_depth: panels whose midpoint is above -band_depth carry no sheets; corner_angle (rad): the
   // wall's left turn between two panels above which their node is a corner (>= pi: no corners).
   static WallChain of(const Domain& d, double band_depth, double corner_angle);
+  // The closed chain of the circle |z| = radius, counter-clockwise from z = radius (the fluid outside),
+  // `panels` panels of the arc length radius * 2 pi / panels, all creating, no corners.
+  static WallChain circle(double radius, int panels);
+  double wrap(double s) const;  // s into [0, arc.back()) on a closed chain; s itself on an open one
   std::size_t panels() const { return tangent.size(); }
   cplx normal(std::size_t k) const { return cplx(0, -1) * tangent[k]; }  // into the fluid
   double length(std::size_t k) const { return arc[k + 1] - arc[k]; }
@@ -61,6 +68,7 @@ struct SheetRelease {
   std::complex<double> position;
   double circulation;
   std::complex<double> velocity;  // relative to the wall, u t + v n (u + i v)
+  double arc = 0, height = 0;     // where it left: arclength (wrapped on a closed chain) and height
 };
 
 class WallSheets {
@@ -100,6 +108,7 @@ public:
   void restore(CheckpointReader& r);
 
 private:
+  void velocitiesClosed(const WallChain& w, const std::vector<double>& outer_slip, std::vector<double>& u, std::vector<double>& v) const;
   double nu_ = 0, thickness_ = 0;
   std::vector<double> s_, y_, xi_, len_;  // arclength of the centre, height, strength, length
 };

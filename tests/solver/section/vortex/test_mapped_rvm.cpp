@@ -123,4 +123,64 @@ TEST(MappedRvm, BadSpecIsAnInputError) {
   s.dt = 0.1;
   s.panels = 33;
   EXPECT_THROW(MappedRvm{s}, ssfsrvm::InputError);
+  s.panels = 32;
+  s.wall_sheets = true;
+  s.shape = MappedShape::Plate;  // the sheet layer is the circle's
+  EXPECT_THROW(MappedRvm{s}, ssfsrvm::InputError);
+  s.shape = MappedShape::Circle;
+  s.nu = 0;  // sheets need diffusion
+  EXPECT_THROW(MappedRvm{s}, ssfsrvm::InputError);
+}
+
+namespace {
+MappedRvmSpec sheetCylinder(std::uint64_t seed) {
+  MappedRvmSpec s = smallCylinder(seed);
+  s.wall_sheets = true;
+  return s;
+}
+}  // namespace
+
+// The sheet layer: same seed, the same blobs and sheets bit for bit; another seed, another walk.
+TEST(MappedRvm, SheetLayerRepeatsBitForBitFromItsSeed) {
+  MappedRvm a(sheetCylinder(3)), b(sheetCylinder(3)), c(sheetCylinder(4));
+  for (int n = 0; n < 20; ++n) a.step({-1, 0}, {-1, 0}), b.step({-1, 0}, {-1, 0}), c.step({-1, 0}, {-1, 0});
+  ASSERT_GT(a.sheetCount(), 0u);
+  ASSERT_GT(a.size(), 0u);  // sheets were released as blobs
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_EQ(a.sheetCount(), b.sheetCount());
+  const auto za = a.positions(), zb = b.positions(), sa = a.sheetPositions(), sb = b.sheetPositions();
+  for (std::size_t j = 0; j < za.size(); ++j) {
+    ASSERT_EQ(za[j], zb[j]) << j;
+    ASSERT_EQ(a.circulations()[j], b.circulations()[j]) << j;
+  }
+  for (std::size_t j = 0; j < sa.size(); ++j) ASSERT_EQ(sa[j], sb[j]) << j;
+  EXPECT_EQ(a.impulse(), b.impulse());
+  EXPECT_EQ(a.vortexForce(), b.vortexForce());
+  EXPECT_NE(a.impulse(), c.impulse());
+}
+
+// The sheet layer keeps Kelvin (blobs + sheets total zero after each creation; after a step minus
+// what it removed) and the budget closes, with removals; the sheets stay within delta_L =
+// 4 sqrt(2 nu dt) of the wall, and sheets made at the wall put no impulse in (no creation jump).
+TEST(MappedRvm, SheetLayerKeepsKelvinAndItsThickness) {
+  const MappedRvmSpec s = sheetCylinder(1);
+  MappedRvm m(s);
+  const double delta_l = 4 * std::sqrt(2 * s.nu * s.dt);
+  EXPECT_DOUBLE_EQ(m.sheetThickness(), delta_l);
+  for (int n = 0; n < 40; ++n) {
+    m.step({-1, 0}, {-1, 0});
+    EXPECT_EQ(m.creationImpulse(), cplx(0, 0));
+  }
+  const auto& b = m.budget();
+  fmt::print("sheet layer: {} sheets ({:.3g} m^2/s), {} blobs; created {:.3g} (|.| {:.3g}), removed {:.3g}, corrections {:.3g}, "
+             "total {:.3g}, residual {:.3g}\n",
+             m.sheetCount(), m.sheetCirculation(), m.size(), b.created, b.created_abs, b.removed, b.correction, b.blobs_total,
+             b.residual());
+  EXPECT_GT(std::abs(b.removed), 0.0);
+  EXPECT_LT(std::abs(b.residual()), 1e-12 * b.created_abs);
+  EXPECT_LT(std::abs(b.blobs_total + b.removed_last), 1e-12 * b.created_abs);
+  double highest = 0;
+  for (cplx p : m.sheetPositions()) highest = std::max(highest, std::abs(p) - s.radius);
+  EXPECT_LE(highest, delta_l);
+  EXPECT_GT(highest, 0.25 * delta_l);  // they do walk up
 }

@@ -338,3 +338,45 @@ TEST(WallSheets, CornerAngleSeparatesTheSharpBilgesFromTheRoundedOnes) {
     fmt::print("{} deg\n", line);
   }
 }
+
+// A closed chain (the circle of the mapped solver) is periodic: a sheet centred on node 0 covers half
+// of the last panel and half of the first; its Prandtl velocity sees the sheets across s = 0; a sheet
+// moved past the end comes round to the start; creation on a slip leaves no defect on any panel.
+TEST(WallSheets, ClosedChainIsPeriodic) {
+  const int panels = 16;
+  const auto w = vortex::WallChain::circle(1.0, panels);
+  const double L = w.arc.back(), ds = w.length(0);
+  EXPECT_NEAR(L, 2 * std::numbers::pi, 1e-12);
+  EXPECT_EQ(w.wrap(-0.25 * ds), L - 0.25 * ds);
+  EXPECT_EQ(w.panelAt(L + 0.5 * ds), 0u);
+  vortex::WallSheets sh(1e-6, 1.0);
+  // Sheet 0 on node 0; sheet 1 above it on the last panel's second half, up to s = L.
+  sh.set({0.0, L - 0.25 * ds}, {1e-4, 2e-4}, {0.4, 0.2}, {ds, 0.5 * ds});
+  const auto d = sh.wallDefect(w);
+  EXPECT_NEAR(d[0], 0.5 * 0.4, 1e-12);
+  EXPECT_NEAR(d[panels - 1], 0.5 * 0.4 + 0.5 * 0.2, 1e-12);
+  for (int k = 1; k < panels - 1; ++k) EXPECT_EQ(d[static_cast<std::size_t>(k)], 0.0) << k;
+  const std::vector<double> U(static_cast<std::size_t>(panels), 1.0);
+  std::vector<double> u, v;
+  sh.velocities(w, U, u, v);
+  // Sheet 0: U - its own half - sheet 1 above, over the half of its length that sheet 1 covers (across s = 0).
+  EXPECT_NEAR(u[0], 1.0 - 0.2 - 0.2 * 0.5, 1e-12);
+  EXPECT_NEAR(u[1], 1.0 - 0.1, 1e-12);
+  // Moving the sheets by u dt with a tiny walk: both cross s = L or stay near it, none is lost.
+  vortex::RandomWalk walk(1);
+  std::vector<vortex::SheetRelease> out;
+  const double removed = sh.move(w, {-0.5 * ds / 0.1, 0.5 * ds / 0.1}, {0.0, 0.0}, 0.1, walk, out);
+  EXPECT_EQ(removed, 0.0);
+  EXPECT_TRUE(out.empty());
+  ASSERT_EQ(sh.size(), 2u);
+  EXPECT_NEAR(sh.arcs()[0], L - 0.5 * ds, 1e-12);
+  EXPECT_NEAR(sh.arcs()[1], 0.25 * ds, 1e-12);
+  // Creation on a slip that varies round the circle: no defect left on any panel.
+  vortex::WallSheets fresh(1e-6, 1.0);
+  std::vector<double> slip(static_cast<std::size_t>(panels));
+  for (int k = 0; k < panels; ++k) slip[static_cast<std::size_t>(k)] = 2 * std::sin(2 * std::numbers::pi * (k + 0.5) / panels);
+  fresh.create(w, slip, 0.3);
+  const auto left = fresh.wallDefect(w);
+  for (int k = 0; k < panels; ++k) EXPECT_NEAR(left[static_cast<std::size_t>(k)], slip[static_cast<std::size_t>(k)], 1e-12) << k;
+  EXPECT_THROW(vortex::WallChain::circle(1.0, 2), ssfsrvm::InputError);
+}
