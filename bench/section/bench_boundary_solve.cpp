@@ -139,6 +139,112 @@ ReuseRow measureReuse(int panels) {
   return r;
 }
 
+// A plane's changed sections one after another (a hull passing: circle R 0.19 + 0.0005 k m, k = 0 .. K),
+// three ways side by side: the fresh dense solver (the lattice domain, CauchySolver(d)), the fixed block
+// (CauchySolver(d, block): X, S and its LU per section) and the preconditioned path (CauchySolver(d,
+// block, reference): the reference passed on as SectionFlow passes it). Per section: the solver alone,
+// then a whole station step on SectionFlow (construction with its mode problems and added mass, the
+// loads' evaluation, one RK4 surface step), the solves it makes counted.
+struct SequenceRow {
+  int panels = 0, unknowns = 0, band = 0, sections = 0;
+  double dense = 0, block = 0, refd = 0;            // solver per section, CPU s
+  double step_dense = 0, step_block = 0, step_ref = 0;  // SectionFlow step per section, CPU s
+  double solve_dense = 0, solve_block = 0, solve_ref = 0, solve_ref2 = 0, solve_ref3 = 0, solve_iterations = 0;  // one solve, CPU s
+  double lu = 0, diff = 0, diff_flow = 0;
+  long solves_per_step = 0, iterations = 0, ref_solves = 0, refactorised = 0, fallbacks = 0;
+  int probe_max = 0;
+};
+
+SequenceRow measureSequence(int panels, int sections, double dr, int refactor_iterations) {
+  FlowSpec f = spec(panels);
+  f.domain.fs_fixed_from = 0.2 + 2 * f.domain.fs_dx_near;
+  std::vector<Contour> secs;
+  for (int k = 0; k <= sections; ++k) secs.push_back(circleSection(0.2 - dr * (sections - k), 0, 2048));
+  std::vector<Domain> doms;
+  for (const auto& c : secs) doms.push_back(buildDomain(&c, f.domain));
+  const auto blk = CauchySolver::fixedBlock(doms.front());
+  if (!blk) std::abort();
+  SequenceRow r;
+  r.panels = panels, r.sections = sections;
+  std::vector<double> pk(doms.back().size()), sk(doms.back().size());
+  for (std::size_t i = 0; i < pk.size(); ++i) pk[i] = std::sin(0.1 * static_cast<double>(i)), sk[i] = std::cos(0.3 * static_cast<double>(i));
+  // The solver alone, per section (section 0 builds the first reference, not timed), the three
+  // interleaved section by section (a shared machine's load drifts).
+  std::shared_ptr<const CauchySolver> ref = std::make_shared<CauchySolver>(doms.front(), blk);
+  for (int k = 1; k <= sections; ++k) {
+    const Domain& d = doms[static_cast<std::size_t>(k)];
+    std::unique_ptr<CauchySolver> a, b;
+    std::shared_ptr<CauchySolver> c;
+    double t0 = cpuSeconds();
+    a = std::make_unique<CauchySolver>(d);
+    r.dense += cpuSeconds() - t0;
+    t0 = cpuSeconds();
+    b = std::make_unique<CauchySolver>(d, blk);
+    r.block += cpuSeconds() - t0;
+    t0 = cpuSeconds();
+    c = std::make_shared<CauchySolver>(d, blk, ref, refactor_iterations);
+    r.refd += cpuSeconds() - t0;
+    r.probe_max = std::max(r.probe_max, c->probeIterations());
+    if (!c->usesReference()) ref = c, ++r.refactorised;
+    if (k == sections) {
+      r.unknowns = a->unknowns(), r.band = a->unknowns() - b->fixedUnknowns();
+      r.solve_dense = best(5, [&] { (void)a->solve(pk, sk); });
+      r.solve_block = best(5, [&] { (void)b->solve(pk, sk); });
+      r.solve_ref = best(5, [&] { (void)c->solve(pk, sk); });
+      using Data = std::vector<const std::vector<double>*>;
+      r.solve_ref2 = best(5, [&] { (void)c->solve(Data{&pk, &pk}, Data{&sk, &pk}); });
+      r.solve_ref3 = best(5, [&] { (void)c->solve(Data{&pk, &pk, &sk}, Data{&sk, &pk, &pk}); });
+      const long it0 = c->iterationCount(), s0 = c->solveCount();
+      (void)c->solve(pk, sk);
+      r.solve_iterations = static_cast<double>(c->iterationCount() - it0) / static_cast<double>(c->solveCount() - s0);
+      const auto fa = a->solve(pk, sk), fc = c->solve(pk, sk);
+      double e = 0, m = 0;
+      for (std::size_t i = 0; i < fa.size(); ++i) e = std::max(e, std::abs(fa[i] - fc[i])), m = std::max(m, std::abs(fa[i]));
+      r.diff = e / m;
+    }
+  }
+  r.dense /= sections, r.block /= sections, r.refd /= sections;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Random(r.unknowns, r.unknowns) + r.unknowns * Eigen::MatrixXd::Identity(r.unknowns, r.unknowns);
+  r.lu = best(3, [&] {
+    Eigen::PartialPivLU<Eigen::MatrixXd> lu(A);
+    if (!(lu.rcond() > 0)) std::abort();
+  });
+  // A station's step per section: a fresh SectionFlow, the loads' evaluation, one RK4 step.
+  FlowSpec fd = f, fb = f, fr = f;
+  fd.domain.fs_fixed_from = 0;  // the default layout: a fresh dense LU per section
+  fr.reference_solve = true;
+  fr.reference_iterations = refactor_iterations;
+  std::unique_ptr<SectionFlow> prev_ref = std::make_unique<SectionFlow>(&secs.front(), fr);
+  Vec3d last_dense = Vec3d::Zero(), last_ref = Vec3d::Zero();
+  for (int k = 1; k <= sections; ++k) {
+    const Contour& c = secs[static_cast<std::size_t>(k)];
+    auto step = [&](const FlowSpec& fs, std::unique_ptr<SectionFlow>& keep, std::shared_ptr<const FlowReference> reference, Vec3d& rest) {
+      const double t0 = cpuSeconds();
+      auto flow = std::make_unique<SectionFlow>(&c, fs, nullptr, std::move(reference));
+      Eigen::VectorXd eta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(flow->surfaceSize())), phi = eta;
+      for (Eigen::Index i = 0; i < eta.size(); ++i) eta(i) = 1e-3 * std::sin(3.0 * flow->surfaceY(static_cast<std::size_t>(i)));
+      rest = flow->evaluate(0, eta, phi, Vec3d(0.01, 0, 0.1)).rest;
+      stepSurfaceRk4(*flow, 0, 0.01, eta, phi, [](double) { return Vec3d(0.01, 0, 0.1); });
+      const double dt = cpuSeconds() - t0;
+      keep = std::move(flow);
+      return dt;
+    };
+    std::unique_ptr<SectionFlow> fd_flow, fb_flow, fr_flow;
+    Vec3d rest_block;
+    r.step_dense += step(fd, fd_flow, nullptr, last_dense);
+    r.step_block += step(fb, fb_flow, nullptr, rest_block);
+    r.step_ref += step(fr, fr_flow, prev_ref->reference(), last_ref);
+    r.solves_per_step = fr_flow->solver().solveCount();
+    r.iterations += fr_flow->solver().iterationCount();
+    r.fallbacks += fr_flow->solver().fallbackCount();
+    if (fr_flow->solver().usesReference()) r.ref_solves += fr_flow->solver().solveCount();
+    r.diff_flow = std::max(r.diff_flow, (last_ref - rest_block).norm() / rest_block.norm());
+    prev_ref = std::move(fr_flow);
+  }
+  r.step_dense /= sections, r.step_block /= sections, r.step_ref /= sections;
+  return r;
+}
+
 // The sections a plane is given, and the CPU time of the stations' calls.
 struct Recorder {
   std::mutex mutex;
@@ -373,7 +479,8 @@ int forwardSpeedCase(const std::string& file, const std::vector<std::string>& se
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool json = false, reuse = false;
+  bool json = false, reuse = false, sequence = false;
+  int seq_sections = 20, refactor_iterations = CauchySolver::kRefactorIterations;
   std::vector<int> panels;
   std::string case_file;
   std::vector<std::string> sets;
@@ -381,6 +488,9 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--json") == 0) json = true;
     else if (std::strcmp(argv[i], "--reuse") == 0) reuse = true;
+    else if (std::strcmp(argv[i], "--sequence") == 0) sequence = true;
+    else if (std::strcmp(argv[i], "--sections") == 0 && i + 1 < argc) seq_sections = std::atoi(argv[++i]);
+    else if (std::strcmp(argv[i], "--refactor-iterations") == 0 && i + 1 < argc) refactor_iterations = std::atoi(argv[++i]);
     else if (std::strcmp(argv[i], "--case") == 0 && i + 1 < argc) case_file = argv[++i];
     else if (std::strcmp(argv[i], "--steps") == 0 && i + 1 < argc) steps = std::atoi(argv[++i]);
     else if (std::strcmp(argv[i], "--planes") == 0 && i + 1 < argc) planes = std::atoi(argv[++i]);
@@ -397,6 +507,25 @@ int main(int argc, char** argv) {
       return 2;
     }
     return forwardSpeedCase(case_file, sets, steps, planes);
+  }
+  if (sequence) {
+    if (panels.empty()) panels = {80, 200, 400};
+    std::printf("a plane's changed sections: circle R 0.19 -> 0.2 m in %d steps of %.2g m (the ship tank, fs_fixed_from 0.24 m), CPU s "
+                "per section; the three side by side section by section:\n", seq_sections, 0.01 / seq_sections);
+    std::printf("%7s %8s %5s | %9s %9s %9s %6s %6s | %9s | %9s %9s %9s %6s %6s | %s\n", "panels", "unknowns", "band", "dense",
+                "block", "reference", "d/ref", "b/ref", "bare LU", "step dense", "step block", "step ref", "d/ref", "b/ref",
+                "solves per step, iterations per solve, refactorised, probe max, fallbacks, solution difference, rest difference (ref vs block)");
+    for (int p : panels) {
+      const SequenceRow r = measureSequence(p, seq_sections, 0.01 / seq_sections, refactor_iterations);
+      std::printf("%7d %8d %5d | %8.4fs %8.4fs %8.4fs %6.2f %6.2f | %8.4fs | %8.4fs %8.4fs %8.4fs %6.2f %6.2f | %ld, %.2f, %ld of %d, %d, %ld, %.2g, %.2g\n",
+                  r.panels, r.unknowns, r.band, r.dense, r.block, r.refd, r.dense / r.refd, r.block / r.refd, r.lu, r.step_dense,
+                  r.step_block, r.step_ref, r.step_dense / r.step_ref, r.step_block / r.step_ref, r.solves_per_step,
+                  r.ref_solves > 0 ? static_cast<double>(r.iterations) / static_cast<double>(r.ref_solves) : 0.0, r.refactorised,
+                  r.sections, r.probe_max, r.fallbacks, r.diff, r.diff_flow);
+      std::printf("%7s one solve (last section): dense %.3g ms, block %.3g ms, reference %.3g ms (%.0f iterations); two side by side %.3g ms, three %.3g ms\n",
+                  "", 1e3 * r.solve_dense, 1e3 * r.solve_block, 1e3 * r.solve_ref, r.solve_iterations, 1e3 * r.solve_ref2, 1e3 * r.solve_ref3);
+    }
+    return 0;
   }
   if (reuse) {
     if (panels.empty()) panels = {200, 400};

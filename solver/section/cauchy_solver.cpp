@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 
 #include "solver/common/error.hpp"
@@ -282,10 +283,208 @@ CauchySolver::CauchySolver(const Domain& domain) : d_(domain) {
 CauchySolver::CauchySolver(const Domain& domain, std::shared_ptr<const FixedBlock> block) : d_(domain) {
   index();
   if (!block || !assembleWithBlock(std::move(block))) assembleDense();
+  else factoriseBand();
   finish();
 }
 
 int CauchySolver::fixedUnknowns() const { return static_cast<int>(f_idx_.size()); }
+
+CauchySolver::CauchySolver(const Domain& domain, std::shared_ptr<const FixedBlock> block,
+                           std::shared_ptr<const CauchySolver> reference, int refactor_iterations)
+    : d_(domain) {
+  index();
+  if (!block || !assembleWithBlock(std::move(block))) {
+    assembleDense();
+    finish();
+    return;
+  }
+  if (reference && referenceFits(*reference)) {
+    ref_ = std::move(reference);
+    // The probe: a fixed right-hand side of the band's size through the preconditioned iteration. Its
+    // iterations decide whether the reference is still close enough; its first residual reduction
+    // estimates the contraction rho = ||I - S S_ref^-1|| for the rcond bound below.
+    Eigen::MatrixXd g(static_cast<Eigen::Index>(b_idx_.size()), 1), x;
+    for (Eigen::Index i = 0; i < g.rows(); ++i) g(i, 0) = std::sin(0.7 * static_cast<double>(i) + 0.3) + 0.25;
+    long iterations = 0;
+    double first = 1;
+    const bool ok = schurIterate(g, x, iterations, &first);
+    probe_iterations_ = static_cast<int>(iterations);
+    if (ok && iterations <= refactor_iterations && first < 0.5) {
+      // ||A^-1|| <= ||A_ref^-1|| / (1 - rho) (Neumann), with rho from the probe (an estimate, as the
+      // L1 estimate of the factorised paths is).
+      const double ref_inv = 1.0 / (ref_->rcond_ * ref_->norm1_);
+      rcond_ = (1 - first) / (ref_inv * norm1_);
+      buildElements();
+      if (!(rcond_ > kMinRcond)) throw illConditioned();
+      return;
+    }
+    ref_.reset();  // refactorise: this section becomes its own (and the next sections') reference
+  }
+  factoriseBand();
+  finish();
+}
+
+bool CauchySolver::referenceFits(const CauchySolver& r) const {
+  // A factorised block-path solver of the same block and the same band layout (unknowns, equations,
+  // node kinds): only then is S_ref of the same shape and meaning as this section's S.
+  if (!r.block_ || r.ref_ || r.lu_s_.rows() == 0 || !block_) return false;
+  if (r.block_ != block_ && (r.block_->z != block_->z || r.block_->kind != block_->kind)) return false;
+  return r.m_ == m_ && r.f_idx_ == f_idx_ && r.b_idx_ == b_idx_ && r.eq_part_ == eq_part_ && r.d_.kind == d_.kind;
+}
+
+namespace {
+// A x for a few columns x, the matrix read once (Eigen's GEMM would pack the whole matrix for each
+// product, which costs more than the product when x has 1-4 columns).
+Eigen::MatrixXd skinnyProduct(const Eigen::MatrixXd& a, const Eigen::MatrixXd& x) {
+  Eigen::MatrixXd y(a.rows(), x.cols());
+  if (x.cols() == 1) {
+    y.col(0).noalias() = a * x.col(0);
+    return y;
+  }
+  y.setZero();
+  const Eigen::Index n = a.rows(), m = a.cols();
+  Eigen::Index j = 0;
+  // Four columns of a at a time into each column of y (a read once from memory, then from L1).
+  for (; j + 4 <= m; j += 4) {
+    const double *__restrict a0 = a.col(j).data(), *__restrict a1 = a.col(j + 1).data(), *__restrict a2 = a.col(j + 2).data(),
+                 *__restrict a3 = a.col(j + 3).data();
+    for (Eigen::Index c = 0; c < x.cols(); ++c) {
+      const double x0 = x(j, c), x1 = x(j + 1, c), x2 = x(j + 2, c), x3 = x(j + 3, c);
+      double* __restrict yc = y.col(c).data();
+#pragma omp simd
+      for (Eigen::Index i = 0; i < n; ++i) yc[i] += a0[i] * x0 + a1[i] * x1 + a2[i] * x2 + a3[i] * x3;
+    }
+  }
+  for (; j < m; ++j) {
+    const double* __restrict aj = a.col(j).data();
+    for (Eigen::Index c = 0; c < x.cols(); ++c) {
+      const double xc = x(j, c);
+      double* __restrict yc = y.col(c).data();
+#pragma omp simd
+      for (Eigen::Index i = 0; i < n; ++i) yc[i] += aj[i] * xc;
+    }
+  }
+  return y;
+}
+}  // namespace
+
+Eigen::MatrixXd CauchySolver::schurProduct(const Eigen::MatrixXd& v) const {
+  // S v = A_BB v - A_BF A_FF^-1 A_FB v, never formed (forming it is the O(n_F^2 n_B) cost avoided).
+  const Eigen::MatrixXd u = skinnyProduct(block_->inv, skinnyProduct(a_fb_, v));
+  return skinnyProduct(a_bb_, v) - skinnyProduct(a_bf_, u);
+}
+
+Eigen::MatrixXd CauchySolver::precondition(const Eigen::MatrixXd& v) const {
+  // S_ref^-1 column by column (two triangular solves each; a solve with several columns goes
+  // through the blocked GEMM path, slower for so few).
+  Eigen::MatrixXd y(v.rows(), v.cols());
+  for (Eigen::Index c = 0; c < v.cols(); ++c) y.col(c) = ref_->lu_s_.solve(v.col(c));
+  return y;
+}
+
+bool CauchySolver::schurIterate(const Eigen::MatrixXd& g, Eigen::MatrixXd& x, long& iterations, double* first) const {
+  // GMRES on S x = g, right-preconditioned by S_ref^-1 (the reference's LU), modified Gram-Schmidt and
+  // Givens rotations, restarted from the true residual until that is below kReferenceTol ||g|| in
+  // every column. The columns are independent problems iterated side by side, their products with S
+  // and S_ref^-1 as one matrix product each (the matrices are read once for all of them).
+  const Eigen::Index nb = g.rows(), nc = g.cols();
+  x = Eigen::MatrixXd::Zero(nb, nc);
+  iterations = 0;
+  if (nc == 0) return true;
+  struct Column {
+    Eigen::MatrixXd V, H;
+    Eigen::VectorXd e, cs, sn;
+    int j = 0;
+    bool running = false;
+  };
+  std::vector<Column> col(static_cast<std::size_t>(nc));
+  Eigen::VectorXd target(nc);
+  for (Eigen::Index c = 0; c < nc; ++c) {
+    const double gn = g.col(c).norm();
+    if (!std::isfinite(gn)) return false;
+    target(c) = kReferenceTol * gn;
+  }
+  Eigen::MatrixXd r = g;
+  for (int cycle = 0; cycle < kGmresCycles; ++cycle) {
+    std::vector<Eigen::Index> run;
+    for (Eigen::Index c = 0; c < nc; ++c) {
+      const double beta = r.col(c).norm();
+      if (!std::isfinite(beta)) return false;
+      auto& k = col[static_cast<std::size_t>(c)];
+      k.running = beta > target(c);
+      if (!k.running) continue;
+      run.push_back(c);
+      k.V.resize(nb, kGmresDepth + 1);
+      k.H = Eigen::MatrixXd::Zero(kGmresDepth + 1, kGmresDepth);
+      k.e = Eigen::VectorXd::Zero(kGmresDepth + 1), k.cs.resize(kGmresDepth), k.sn.resize(kGmresDepth);
+      k.V.col(0) = r.col(c) / beta;
+      k.e(0) = beta;
+      k.j = 0;
+    }
+    if (run.empty()) return true;
+    for (;;) {
+      std::vector<Eigen::Index> act;
+      for (Eigen::Index c : run)
+        if (col[static_cast<std::size_t>(c)].running) act.push_back(c);
+      if (act.empty()) break;
+      Eigen::MatrixXd z(nb, static_cast<Eigen::Index>(act.size()));
+      for (std::size_t q = 0; q < act.size(); ++q) {
+        const auto& k = col[static_cast<std::size_t>(act[q])];
+        z.col(static_cast<Eigen::Index>(q)) = k.V.col(k.j);
+      }
+      const Eigen::MatrixXd w_all = schurProduct(precondition(z));
+      iterations += static_cast<long>(act.size());
+      for (std::size_t q = 0; q < act.size(); ++q) {
+        auto& k = col[static_cast<std::size_t>(act[q])];
+        const int j = k.j;
+        Eigen::VectorXd w = w_all.col(static_cast<Eigen::Index>(q));
+        for (int i = 0; i <= j; ++i) {
+          k.H(i, j) = k.V.col(i).dot(w);
+          w -= k.H(i, j) * k.V.col(i);
+        }
+        k.H(j + 1, j) = w.norm();
+        if (k.H(j + 1, j) > 0) k.V.col(j + 1) = w / k.H(j + 1, j);
+        for (int i = 0; i < j; ++i) {
+          const double t = k.cs(i) * k.H(i, j) + k.sn(i) * k.H(i + 1, j);
+          k.H(i + 1, j) = -k.sn(i) * k.H(i, j) + k.cs(i) * k.H(i + 1, j);
+          k.H(i, j) = t;
+        }
+        const double h = std::hypot(k.H(j, j), k.H(j + 1, j));
+        if (!(h > 0) || !std::isfinite(h)) return false;
+        k.cs(j) = k.H(j, j) / h, k.sn(j) = k.H(j + 1, j) / h;
+        k.H(j, j) = h, k.H(j + 1, j) = 0;
+        const double e0 = k.e(j);
+        k.e(j + 1) = -k.sn(j) * e0, k.e(j) = k.cs(j) * e0;
+        k.j = j + 1;
+        if (first && cycle == 0 && j == 0 && act[q] == 0) *first = std::abs(k.e(1)) / k.e.head(2).norm();
+        if (!(std::abs(k.e(j + 1)) > target(act[q])) || k.j == kGmresDepth) k.running = false;
+      }
+    }
+    Eigen::MatrixXd u(nb, static_cast<Eigen::Index>(run.size()));
+    for (std::size_t q = 0; q < run.size(); ++q) {
+      const auto& k = col[static_cast<std::size_t>(run[q])];
+      const Eigen::VectorXd y = k.H.topLeftCorner(k.j, k.j).triangularView<Eigen::Upper>().solve(k.e.head(k.j));
+      u.col(static_cast<Eigen::Index>(q)) = k.V.leftCols(k.j) * y;
+    }
+    const Eigen::MatrixXd du = precondition(u);
+    for (std::size_t q = 0; q < run.size(); ++q) x.col(run[q]) += du.col(static_cast<Eigen::Index>(q));
+    r = g - schurProduct(x);
+    bool done = true;
+    for (Eigen::Index c = 0; c < nc; ++c) {
+      const double rn = r.col(c).norm();
+      if (!std::isfinite(rn)) return false;
+      done = done && rn <= target(c);
+    }
+    if (done) return true;
+  }
+  return false;
+}
+
+const CauchySolver& CauchySolver::ownFactorisation() const {
+  const std::lock_guard<std::mutex> lock(*own_mutex_);
+  if (!own_) own_ = std::make_unique<CauchySolver>(d_, block_);
+  return *own_;
+}
 
 void CauchySolver::index() {
   const std::size_t n = d_.size();
@@ -397,7 +596,7 @@ bool CauchySolver::assembleWithBlock(std::shared_ptr<const FixedBlock> blk) {
   std::vector<int> kcol_phi(n, -1), kcol_psi(n, -1);
   for (std::size_t q = 0; q < known_.size(); ++q) (known_[q].second ? kcol_psi : kcol_phi)[static_cast<std::size_t>(known_[q].first)] = static_cast<int>(q);
   b_known_ = Eigen::MatrixXd::Zero(m_, static_cast<Eigen::Index>(known_.size()));
-  Eigen::MatrixXd a_fb = Eigen::MatrixXd::Zero(nf, nb), a_bb = Eigen::MatrixXd::Zero(nb, nb);
+  a_fb_ = Eigen::MatrixXd::Zero(nf, nb), a_bb_ = Eigen::MatrixXd::Zero(nb, nb);
   a_bf_ = Eigen::MatrixXd::Zero(nb, nf);
   // The band's rows in full, as the dense path's.
   {
@@ -414,7 +613,7 @@ bool CauchySolver::assembleWithBlock(std::shared_ptr<const FixedBlock> blk) {
             [&](bool psi, double c) {
               const int u = psi ? col_psi_[j] : col_phi_[j];
               if (fpos[static_cast<std::size_t>(u)] >= 0) a_bf_(r, fpos[static_cast<std::size_t>(u)]) += c;
-              else a_bb(r, bpos[static_cast<std::size_t>(u)]) += c;
+              else a_bb_(r, bpos[static_cast<std::size_t>(u)]) += c;
             },
             [&](bool psi, double c) {
               b_known_(e, psi ? kcol_psi[j] : kcol_phi[j]) = c;
@@ -447,7 +646,7 @@ bool CauchySolver::assembleWithBlock(std::shared_ptr<const FixedBlock> blk) {
         const std::size_t j = cn[t];
         scatterCoefficient(
             row[t], part, d_.kind[j],
-            [&](bool psi, double c) { a_fb(r, bpos[static_cast<std::size_t>(psi ? col_psi_[j] : col_phi_[j])]) += c; },
+            [&](bool psi, double c) { a_fb_(r, bpos[static_cast<std::size_t>(psi ? col_psi_[j] : col_phi_[j])]) += c; },
             [&](bool psi, double c) { b_known_(e, psi ? kcol_psi[j] : kcol_phi[j]) = c; });
       }
       for (std::size_t q = 0; q < blk->known.size(); ++q) {
@@ -457,13 +656,17 @@ bool CauchySolver::assembleWithBlock(std::shared_ptr<const FixedBlock> blk) {
       }
     }
   }
-  x_fb_.noalias() = blk->inv * a_fb;
-  lu_s_.compute(a_bb - a_bf_ * x_fb_);
   const Eigen::VectorXd cf = blk->col_abs + a_bf_.cwiseAbs().colwise().sum().transpose();
-  const Eigen::VectorXd cb = (a_fb.cwiseAbs().colwise().sum() + a_bb.cwiseAbs().colwise().sum()).transpose();
+  const Eigen::VectorXd cb = (a_fb_.cwiseAbs().colwise().sum() + a_bb_.cwiseAbs().colwise().sum()).transpose();
   norm1_ = std::max(nf > 0 ? cf.maxCoeff() : 0.0, nb > 0 ? cb.maxCoeff() : 0.0);
   block_ = std::move(blk);
   return true;
+}
+
+void CauchySolver::factoriseBand() {
+  x_fb_.noalias() = block_->inv * a_fb_;
+  lu_s_.compute(a_bb_ - a_bf_ * x_fb_);
+  a_fb_ = Eigen::MatrixXd(), a_bb_ = Eigen::MatrixXd();
 }
 
 Eigen::MatrixXd CauchySolver::applyInverse(const Eigen::MatrixXd& r) const {
@@ -472,9 +675,25 @@ Eigen::MatrixXd CauchySolver::applyInverse(const Eigen::MatrixXd& r) const {
   Eigen::MatrixXd rf(nf, r.cols()), rb(nb, r.cols());
   for (Eigen::Index i = 0; i < nf; ++i) rf.row(i) = r.row(f_idx_[static_cast<std::size_t>(i)]);
   for (Eigen::Index i = 0; i < nb; ++i) rb.row(i) = r.row(b_idx_[static_cast<std::size_t>(i)]);
-  const Eigen::MatrixXd w = block_->inv * rf;
-  const Eigen::MatrixXd xb = lu_s_.solve(rb - a_bf_ * w);
-  const Eigen::MatrixXd xf = w - x_fb_ * xb;
+  const Eigen::MatrixXd w = ref_ ? skinnyProduct(block_->inv, rf) : Eigen::MatrixXd(block_->inv * rf);
+  Eigen::MatrixXd xb, xf;
+  if (ref_) {
+    // x_B from S x_B = r_B - A_BF A_FF^-1 r_F iteratively, then x_F = A_FF^-1 (r_F - A_FB x_B); a
+    // right-hand side the iteration does not take to the tolerance goes through this section's own
+    // factorisation (made once, when first needed: each solve's result depends on its data alone).
+    const Eigen::MatrixXd g = rb - skinnyProduct(a_bf_, w);
+    long it = 0;
+    const bool ok = schurIterate(g, xb, it, nullptr);
+    iterations_ += it;
+    if (!ok) {
+      ++fallbacks_;
+      return ownFactorisation().applyInverse(r);
+    }
+    xf = w - skinnyProduct(block_->inv, skinnyProduct(a_fb_, xb));
+  } else {
+    xb = lu_s_.solve(rb - a_bf_ * w);
+    xf = w - x_fb_ * xb;
+  }
   Eigen::MatrixXd x(r.rows(), r.cols());
   for (Eigen::Index i = 0; i < nf; ++i) x.row(f_idx_[static_cast<std::size_t>(i)]) = xf.row(i);
   for (Eigen::Index i = 0; i < nb; ++i) x.row(b_idx_[static_cast<std::size_t>(i)]) = xb.row(i);
@@ -486,6 +705,7 @@ Eigen::MatrixXd CauchySolver::applyInverseTransposed(const Eigen::MatrixXd& r) c
     Eigen::MatrixXd y = lu_.transpose().solve(r);
     return y;
   }
+  if (ref_) return ownFactorisation().applyInverseTransposed(r);
   // A = [I 0; A_BF A_FF^-1 I] [A_FF 0; 0 S] [I X; 0 I], so A^-T = [I -A_FF^-T A_BF^T; 0 I] [A_FF^-T 0; 0 S^-T] [I 0; -X^T I].
   const auto nf = static_cast<Eigen::Index>(f_idx_.size()), nb = static_cast<Eigen::Index>(b_idx_.size());
   Eigen::MatrixXd rf(nf, r.cols()), rb(nb, r.cols());
@@ -536,7 +756,7 @@ double inverseNorm1Estimate(Eigen::Index n, Solve&& solve, SolveT&& solve_t) {
 }
 }  // namespace
 
-void CauchySolver::finish() {
+void CauchySolver::buildElements() {
   const std::size_t n = d_.size();
   {
     std::vector<cplx> mid(n);
@@ -548,6 +768,17 @@ void CauchySolver::finish() {
     }
     elements_ = fast::SourceTree(mid, half, 8);
   }
+}
+
+NumericalFault CauchySolver::illConditioned() const {
+  return NumericalFault(
+      fmt::format("ill-conditioned boundary system: reciprocal condition number {:.3g} (below {:.0e}) for {} unknowns",
+                  rcond_, kMinRcond, m_),
+      "check the section (coincident or crossing contour points, a sliver) or change numerics.body_panels");
+}
+
+void CauchySolver::finish() {
+  buildElements();
   // An ill-conditioned system (nodes that coincide, a sliver of a section, a NaN node) would give
   // boundary values that are round-off: refuse it. rcond is LAPACK's L1 estimate, O(m^2); on the
   // block path the same estimate through the block solves.
@@ -559,15 +790,11 @@ void CauchySolver::finish() {
   } else {
     rcond_ = lu_.rcond();
   }
-  if (!(rcond_ > kMinRcond))
-    throw NumericalFault(
-        fmt::format("ill-conditioned boundary system: reciprocal condition number {:.3g} (below {:.0e}) for {} unknowns",
-                    rcond_, kMinRcond, m_),
-        "check the section (coincident or crossing contour points, a sliver) or change numerics.body_panels");
+  if (!(rcond_ > kMinRcond)) throw illConditioned();
 }
 
 std::vector<cplx> CauchySolver::solve(const std::vector<double>& phi_known, const std::vector<double>& psi_known) const {
-  const std::size_t n = d_.size();
+  ++solves_;
   Eigen::VectorXd v(static_cast<Eigen::Index>(known_.size()));
   for (std::size_t k = 0; k < known_.size(); ++k)
     v(static_cast<Eigen::Index>(k)) = known_[k].second ? psi_known[known_[k].first] : phi_known[known_[k].first];
@@ -581,6 +808,12 @@ std::vector<cplx> CauchySolver::solve(const std::vector<double>& phi_known, cons
     const Eigen::VectorXd rhs = -(b_known_ * v);
     x = lu_.solve(rhs);
   }
+  return nodeValues(x, phi_known, psi_known);
+}
+
+std::vector<cplx> CauchySolver::nodeValues(const Eigen::Ref<const Eigen::VectorXd>& x, const std::vector<double>& phi_known,
+                                           const std::vector<double>& psi_known) const {
+  const std::size_t n = d_.size();
   const double c = col_c_ >= 0 ? x(col_c_) : 0.0;
   std::vector<cplx> f(n);
   for (std::size_t j = 0; j < n; ++j) {
@@ -589,6 +822,27 @@ std::vector<cplx> CauchySolver::solve(const std::vector<double>& phi_known, cons
     const double psi = col_psi_[j] >= 0 ? x(col_psi_[j]) : (on_c ? c + psi_known[j] : psi_known[j]);
     f[j] = cplx(phi, psi);
   }
+  return f;
+}
+
+std::vector<std::vector<cplx>> CauchySolver::solve(const std::vector<const std::vector<double>*>& phi_known,
+                                                   const std::vector<const std::vector<double>*>& psi_known) const {
+  const std::size_t ns = phi_known.size();
+  if (psi_known.size() != ns) throw std::invalid_argument("CauchySolver::solve: as many phi as psi vectors");
+  std::vector<std::vector<cplx>> f(ns);
+  if (!ref_ || map_.size() > 0) {
+    for (std::size_t k = 0; k < ns; ++k) f[k] = solve(*phi_known[k], *psi_known[k]);
+    return f;
+  }
+  solves_ += static_cast<long>(ns);
+  Eigen::MatrixXd v(static_cast<Eigen::Index>(known_.size()), static_cast<Eigen::Index>(ns));
+  for (std::size_t s = 0; s < ns; ++s)
+    for (std::size_t k = 0; k < known_.size(); ++k)
+      v(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(s)) =
+          known_[k].second ? (*psi_known[s])[known_[k].first] : (*phi_known[s])[known_[k].first];
+  const Eigen::MatrixXd rhs = -skinnyProduct(b_known_, v);
+  const Eigen::MatrixXd x = applyInverse(rhs);
+  for (std::size_t s = 0; s < ns; ++s) f[s] = nodeValues(x.col(static_cast<Eigen::Index>(s)), *phi_known[s], *psi_known[s]);
   return f;
 }
 

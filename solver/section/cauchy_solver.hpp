@@ -18,10 +18,13 @@
 // round-off but not to the bit, so the owner decides (a checkpointed run must form it at the same
 // point of the run, e.g. right after construction).
 #include <Eigen/Dense>
+#include <atomic>
 #include <memory>
+#include <mutex>
 #include <utility>
 #include <vector>
 
+#include "solver/common/error.hpp"
 #include "solver/fast/treecode.hpp"
 #include "solver/section/domain.hpp"
 
@@ -49,6 +52,33 @@ public:
   // Uses the block when it matches the domain's fixed nodes (bit for bit), else the dense path.
   CauchySolver(const Domain& domain, std::shared_ptr<const FixedBlock> block);
   bool usesFixedBlock() const { return block_ != nullptr; }
+
+  // A changed section preconditioned by a reference (forward speed, FlowSpec::reference_solve): the
+  // factorised block-path solver of an earlier section of the same plane. Consecutive sections differ
+  // little, so S_ref^-1 is a near-exact preconditioner for this section's S, which is applied, never
+  // formed (A_BB v - A_BF A_FF^-1 A_FB v: O(n^2) a product against 2 n_F^2 n_B + 2 n_B^2 n_F + 2/3 n_B^3
+  // to form and factorise it). Each solve is GMRES on S x_B = g to a true relative residual of
+  // kReferenceTol, then x_F = A_FF^-1 (r_F - A_FB x_B). The rule, a function of the two geometries only
+  // (so that a rebuilt reference gives the same bits): the reference is used when it is a factorised
+  // block-path solver of the same block and band layout (unknowns, node kinds), and a fixed probe
+  // right-hand side converges within kRefactorIterations with a first residual reduction below 1/2;
+  // otherwise this section is factorised as CauchySolver(domain, block) is (the same bits), and
+  // becomes the reference for the sections after it. rcond on the reference path: the reference's
+  // estimate through ||A^-1|| <= ||A_ref^-1|| / (1 - rho), rho the probe's first residual reduction.
+  // A solve that does not reach the tolerance goes through this section's own factorisation (made
+  // when first needed; each solve's result a function of its data alone).
+  CauchySolver(const Domain& domain, std::shared_ptr<const FixedBlock> block, std::shared_ptr<const CauchySolver> reference,
+               int refactor_iterations = kRefactorIterations);
+  bool usesReference() const { return ref_ != nullptr; }
+  static constexpr double kReferenceTol = 1e-13;
+  static constexpr int kRefactorIterations = 8;
+  // Iterations of the probe (0 when no reference was tried or it did not fit).
+  int probeIterations() const { return probe_iterations_; }
+  // Statistics of this solver: solve() calls, preconditioned iterations over them, and the solves
+  // that fell back to the own factorisation.
+  long solveCount() const { return solves_; }
+  long iterationCount() const { return iterations_; }
+  long fallbackCount() const { return fallbacks_; }
   // The unknowns eliminated through the block (0 on the dense path).
   int fixedUnknowns() const;
 
@@ -56,6 +86,11 @@ public:
   // is known (body, intersections); on walls and wall corners psi = C + psi_known (the known part
   // is the external field's, zero without one). Other entries are ignored. Returns f at every node.
   std::vector<cplx> solve(const std::vector<double>& phi_known, const std::vector<double>& psi_known) const;
+  // Several problems: out[s] for (*phi_known[s], *psi_known[s]). On the dense and block paths one
+  // solve after the other (each to the bit what solve gives); on the reference path iterated side by
+  // side (the matrices read once for all of them; not the single solve's bits).
+  std::vector<std::vector<cplx>> solve(const std::vector<const std::vector<double>*>& phi_known,
+                                       const std::vector<const std::vector<double>*>& psi_known) const;
 
   // f and w = df/dz = u - i v at points inside the fluid, from the boundary values of a solution.
   cplx potentialAt(const std::vector<cplx>& f, cplx z0) const;
@@ -88,6 +123,18 @@ private:
   void finish();                // known_, elements_, rcond_ and its check
   void assembleDense();
   bool assembleWithBlock(std::shared_ptr<const FixedBlock> block);  // false: the block does not match
+  std::vector<cplx> nodeValues(const Eigen::Ref<const Eigen::VectorXd>& x, const std::vector<double>& phi_known,
+                               const std::vector<double>& psi_known) const;
+  void factoriseBand();         // X, LU of S (releases A_FB, A_BB)
+  void buildElements();         // elements_
+  NumericalFault illConditioned() const;
+  bool referenceFits(const CauchySolver& reference) const;
+  Eigen::MatrixXd schurProduct(const Eigen::MatrixXd& v) const;
+  Eigen::MatrixXd precondition(const Eigen::MatrixXd& v) const;
+  // GMRES on S x = g preconditioned by the reference; false when it does not reach the tolerance.
+  // first: the first iteration's residual reduction.
+  bool schurIterate(const Eigen::MatrixXd& g, Eigen::MatrixXd& x, long& iterations, double* first) const;
+  const CauchySolver& ownFactorisation() const;
   Eigen::MatrixXd applyInverse(const Eigen::MatrixXd& r) const;      // A^-1 r, either path
   Eigen::MatrixXd applyInverseTransposed(const Eigen::MatrixXd& r) const;
 
@@ -109,6 +156,14 @@ private:
   Eigen::MatrixXd a_bf_, x_fb_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_s_;
   double norm1_ = 0;  // ||A||_1 on the block path (rcond)
+  // The reference path: the reference, this section's A_FB and A_BB, the own factorisation if needed.
+  static constexpr int kGmresDepth = 12, kGmresCycles = 3;
+  std::shared_ptr<const CauchySolver> ref_;
+  Eigen::MatrixXd a_fb_, a_bb_;
+  mutable std::unique_ptr<CauchySolver> own_;
+  std::unique_ptr<std::mutex> own_mutex_ = std::make_unique<std::mutex>();
+  int probe_iterations_ = 0;
+  mutable std::atomic<long> solves_{0}, iterations_{0}, fallbacks_{0};
 };
 
 }  // namespace ssfsrvm::section

@@ -38,6 +38,10 @@ std::shared_ptr<const CauchySolver::FixedBlock> sharedFixedBlock(const Domain& d
 }  // namespace
 
 SectionFlow::SectionFlow(const Contour* body, const FlowSpec& spec, std::shared_ptr<const ExternalField> field)
+    : SectionFlow(body, spec, std::move(field), nullptr) {}
+
+SectionFlow::SectionFlow(const Contour* body, const FlowSpec& spec, std::shared_ptr<const ExternalField> field,
+                         std::shared_ptr<const FlowReference> reference)
     : spec_(spec), field_(std::move(field)) {
   if (spec.model != SurfaceModel::Linear)
     throw InputError("--surface", "the fully nonlinear surface model is not implemented yet; use linear");
@@ -45,19 +49,34 @@ SectionFlow::SectionFlow(const Contour* body, const FlowSpec& spec, std::shared_
   {
     Domain dom = buildDomain(body, spec.domain);
     auto block = dom.fixed.empty() ? nullptr : sharedFixedBlock(dom);
-    solver_ = block ? std::make_unique<CauchySolver>(dom, std::move(block)) : std::make_unique<CauchySolver>(dom);
+    const bool by_reference = spec.reference_solve && body && block;
+    if (by_reference && reference && reference->solver)
+      solver_ = std::make_shared<CauchySolver>(dom, std::move(block), reference->solver, spec.reference_iterations);
+    else
+      solver_ = block ? std::make_shared<CauchySolver>(dom, std::move(block)) : std::make_shared<CauchySolver>(dom);
+    if (by_reference && solver_->usesReference()) reference_ = std::move(reference);
+    else if (by_reference && solver_->usesFixedBlock()) reference_ = std::make_shared<const FlowReference>(FlowReference{*body, solver_});
   }
   // At construction, so that a flow rebuilt at a restore forms it at the same point (same bits).
   if (spec.known_map) solver_->formKnownMap();
   const Domain& d = domain();
   if (body) {
-    a_ = addedMassMatrix(*solver_, spec.ref, spec.rho);
-    std::vector<double> zero(d.size(), 0.0), psi(d.size(), 0.0);
+    // The mode problems; the added mass from the same solutions (addedMassMatrix solves these three
+    // problems again: the same right-hand sides, so the same bits, three solves fewer).
+    // The three side by side (one call: on the reference path iterated together).
+    std::vector<double> zero(d.size(), 0.0), val(d.size(), 0.0);
+    std::array<std::vector<double>, 3> psi;
     for (int k = 0; k < 3; ++k) {
       Vec3d unit = Vec3d::Zero();
       unit(k) = 1;
-      for (int i : d.body) psi[i] = rigidStreamFunction(d.z[i], spec.ref, unit);
-      mode_[k] = solver_->solve(zero, psi);
+      psi[k].assign(d.size(), 0.0);
+      for (int i : d.body) psi[k][i] = rigidStreamFunction(d.z[i], spec.ref, unit);
+    }
+    auto modes = solver_->solve({&zero, &zero, &zero}, {&psi[0], &psi[1], &psi[2]});
+    for (int k = 0; k < 3; ++k) {
+      mode_[k] = std::move(modes[static_cast<std::size_t>(k)]);
+      for (std::size_t i = 0; i < d.size(); ++i) val[i] = mode_[k][i].real();
+      a_.col(k) = -spec.rho * bodyIntegral(d, val, spec.ref);
     }
   }
   slot_.assign(d.size(), -1);
@@ -73,6 +92,15 @@ SectionFlow::SectionFlow(const Contour* body, const FlowSpec& spec, std::shared_
     chains_.push_back(chain);
   }
   for (int n : surf_) nu_.push_back(spec.beach.at(d.z[n].real(), d.half_length));
+}
+
+std::shared_ptr<const FlowReference> SectionFlow::restoreReference(const Contour& section, const FlowSpec& spec) {
+  Domain dom = buildDomain(&section, spec.domain);
+  auto block = dom.fixed.empty() ? nullptr : sharedFixedBlock(dom);
+  if (!block) return nullptr;
+  auto solver = std::make_shared<CauchySolver>(dom, std::move(block));
+  if (!solver->usesFixedBlock()) return nullptr;
+  return std::make_shared<const FlowReference>(FlowReference{section, std::move(solver)});
 }
 
 std::size_t SectionFlow::surfaceIndexNear(double y) const {
@@ -101,9 +129,15 @@ void derivative(const std::vector<double>& y, const std::vector<double>& v, std:
 }  // namespace
 
 std::vector<cplx> SectionFlow::solveBoundary(const Eigen::VectorXd& phi, const Vec3d& vel) const {
+  std::vector<double> pk, sk;
+  boundaryData(phi, vel, pk, sk);
+  return solver_->solve(pk, sk);
+}
+
+void SectionFlow::boundaryData(const Eigen::VectorXd& phi, const Vec3d& vel, std::vector<double>& pk, std::vector<double>& sk) const {
   const Domain& d = domain();
   const std::size_t n = d.size(), m = surf_.size();
-  std::vector<double> pk(n, 0.0), sk(n, 0.0);
+  pk.assign(n, 0.0), sk.assign(n, 0.0);
   for (std::size_t i = 0; i < m; ++i) pk[surf_[i]] = phi(static_cast<Eigen::Index>(i));
   for (int b : d.body) sk[b] = rigidStreamFunction(d.z[b], spec_.ref, vel);
   if (body_psi_.size() == n)
@@ -116,17 +150,53 @@ std::vector<cplx> SectionFlow::solveBoundary(const Eigen::VectorXd& phi, const V
       sk[i] -= f[i].imag();
     }
   }
-  return solver_->solve(pk, sk);
 }
 
 SectionFlow::Evaluation SectionFlow::evaluate(double t, const Eigen::VectorXd& eta, const Eigen::VectorXd& phi,
                                               const Vec3d& vel) const {
   const Domain& d = domain();
   const std::size_t n = d.size(), m = surf_.size();
-  const auto f = solveBoundary(phi, vel);  // the field subtracted from the boundary data (external_field.hpp)
   Evaluation ev;
   ev.deta.resize(static_cast<Eigen::Index>(m));
   ev.dphi.resize(static_cast<Eigen::Index>(m));
+  // dphi from the dynamic condition (it does not need the flow's solution).
+  for (std::size_t i = 0; i < m; ++i) {
+    const auto ii = static_cast<Eigen::Index>(i);
+    const double pa = spec_.patch ? spec_.patch->at(surfaceY(i), t) : 0.0;
+    ev.dphi(ii) = -spec_.g * eta(ii) - nu_[i] * phi(ii) - pa / spec_.rho;
+  }
+  // phi_t0's boundary data: phi_t on the surface from the dynamic condition, no rigid body
+  // acceleration (its psi_t is the added-mass part); the deforming contour's psi_t when set.
+  std::vector<double> pk, sk;
+  std::vector<cplx> fx;
+  auto rateData = [&] {
+    pk.assign(n, 0.0), sk.assign(n, 0.0);
+    for (std::size_t i = 0; i < m; ++i) pk[surf_[i]] = ev.dphi(static_cast<Eigen::Index>(i));
+    if (body_psi_rate_.size() == n)
+      for (int b : d.body) sk[b] = body_psi_rate_[b];
+    if (field_ && field_->active()) {
+      // The field's own rate: phi_t = phi_t,p + d phi_ext / dt, with the boundary data of phi_t,p
+      // reduced by it as for the flow (external_field.hpp).
+      field_->potentialRate(d.z, fx);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (slot_[i] >= 0) pk[i] -= fx[i].real();
+        sk[i] -= fx[i].imag();
+      }
+    }
+  };
+  std::vector<cplx> f, ft;
+  if (body_ && solver_->usesReference()) {
+    // The reference path iterates the two problems side by side (the dense and block paths keep
+    // their order of calls and bits: one solve after the other, below).
+    std::vector<double> pf, sf;
+    boundaryData(phi, vel, pf, sf);
+    rateData();
+    using Data = std::vector<const std::vector<double>*>;
+    auto both = solver_->solve(Data{&pf, &pk}, Data{&sf, &sk});
+    f = std::move(both[0]), ft = std::move(both[1]);
+  } else {
+    f = solveBoundary(phi, vel);  // the field subtracted from the boundary data (external_field.hpp)
+  }
   std::vector<double> y, psi, dpsi;
   for (const auto& c : chains_) {
     y.clear(), psi.clear();
@@ -141,30 +211,13 @@ SectionFlow::Evaluation SectionFlow::evaluate(double t, const Eigen::VectorXd& e
     field_->velocity(zs, w);
     for (std::size_t i = 0; i < m; ++i) ev.deta(static_cast<Eigen::Index>(i)) += -w[i].imag();
   }
-  for (std::size_t i = 0; i < m; ++i) {
-    const auto ii = static_cast<Eigen::Index>(i);
-    if (spec_.beach.damp_elevation) ev.deta(ii) -= nu_[i] * eta(ii);
-    const double pa = spec_.patch ? spec_.patch->at(surfaceY(i), t) : 0.0;
-    ev.dphi(ii) = -spec_.g * eta(ii) - nu_[i] * phi(ii) - pa / spec_.rho;
-  }
+  if (spec_.beach.damp_elevation)
+    for (std::size_t i = 0; i < m; ++i) ev.deta(static_cast<Eigen::Index>(i)) -= nu_[i] * eta(static_cast<Eigen::Index>(i));
   if (body_) {
-    // phi_t0: phi_t on the surface from the dynamic condition, no rigid body acceleration (its psi_t
-    // is the added-mass part); the deforming contour's psi_t when set.
-    std::vector<double> pk(n, 0.0), sk(n, 0.0);
-    for (std::size_t i = 0; i < m; ++i) pk[surf_[i]] = ev.dphi(static_cast<Eigen::Index>(i));
-    if (body_psi_rate_.size() == n)
-      for (int b : d.body) sk[b] = body_psi_rate_[b];
-    std::vector<cplx> fx;
-    if (field_ && field_->active()) {
-      // The field's own rate: phi_t = phi_t,p + d phi_ext / dt, with the boundary data of phi_t,p
-      // reduced by it as for the flow (external_field.hpp).
-      field_->potentialRate(d.z, fx);
-      for (std::size_t i = 0; i < n; ++i) {
-        if (slot_[i] >= 0) pk[i] -= fx[i].real();
-        sk[i] -= fx[i].imag();
-      }
+    if (ft.empty()) {
+      rateData();
+      ft = solver_->solve(pk, sk);
     }
-    const auto ft = solver_->solve(pk, sk);
     std::vector<double> val(n);
     for (std::size_t i = 0; i < n; ++i) val[i] = ft[i].real() + (fx.empty() ? 0.0 : fx[i].real());
     ev.rest = spec_.rho * bodyIntegral(d, val, spec_.ref);

@@ -36,12 +36,36 @@ struct FlowSpec {
   // product, ~2x faster; forming it costs ~250 solves). For a flow that keeps its section (a station
   // at zero speed); at construction, so that a flow rebuilt at a restore gives the same bits.
   bool known_map = false;
+  // Forward speed with a fixed block (domain.fs_fixed_from): a changed section's solves preconditioned
+  // by the factorisation of an earlier section of the same plane (CauchySolver's reference path, its
+  // rule there), given to the constructor by the owner (SectionFlow::reference()). Off: every
+  // section factorised (the block path).
+  bool reference_solve = false;
+  int reference_iterations = CauchySolver::kRefactorIterations;  // the probe's limit before a refactorisation
+};
+
+// The factorised solver of a section and that section, kept from one flow to the next of a plane.
+struct FlowReference {
+  Contour body;
+  std::shared_ptr<const CauchySolver> solver;
 };
 
 class SectionFlow {
 public:
   // body: the section at rest (nullptr: an empty tank). Throws InputError for a bad section or depth.
   SectionFlow(const Contour* body, const FlowSpec& spec, std::shared_ptr<const ExternalField> field = nullptr);
+  // With FlowSpec::reference_solve: the previous flow's reference() (nullptr: none), used if it fits.
+  SectionFlow(const Contour* body, const FlowSpec& spec, std::shared_ptr<const ExternalField> field,
+              std::shared_ptr<const FlowReference> reference);
+  // What the plane's next flow is to be given: this flow's reference, or this flow itself when it was
+  // factorised (nullptr: reference_solve off, no body or no fixed block).
+  std::shared_ptr<const FlowReference> reference() const { return reference_; }
+  // For a checkpoint: the section of the reference when it is not this flow's own (nullptr: own or
+  // none). A restore rebuilds it with restoreReference and passes it to the constructor: the same bits.
+  const Contour* referenceSection() const {
+    return reference_ && reference_->solver != solver_ ? &reference_->body : nullptr;
+  }
+  static std::shared_ptr<const FlowReference> restoreReference(const Contour& section, const FlowSpec& spec);
 
   const FlowSpec& spec() const { return spec_; }
   const Domain& domain() const { return solver_->domain(); }
@@ -105,11 +129,14 @@ public:
   const ExternalField* field() const { return field_.get(); }
 
 private:
+  void boundaryData(const Eigen::VectorXd& phi, const Vec3d& body_velocity, std::vector<double>& phi_known,
+                    std::vector<double>& psi_known) const;
   std::vector<double> body_psi_, body_psi_rate_;
   FlowSpec spec_;
   std::optional<Contour> body_;
   std::shared_ptr<const ExternalField> field_;
-  std::unique_ptr<CauchySolver> solver_;
+  std::shared_ptr<CauchySolver> solver_;
+  std::shared_ptr<const FlowReference> reference_;
   Mat3d a_ = Mat3d::Zero();
   std::array<std::vector<cplx>, 3> mode_;
   std::vector<int> surf_;

@@ -15,6 +15,7 @@ ssfsrvm_add_gtest(test_solver_section
     test_section_flow.cpp
     test_fixed_block.cpp
     test_known_map.cpp
+    test_reference_solve.cpp
   LIBS ssfsrvm_solver)
 target_include_directories(test_solver_section PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 
