@@ -402,6 +402,40 @@ public:
   std::size_t blobCount() const override { return vortices_ ? vortices_->positions().size() : 0; }
   vortex::StationVortices* vortices() { return vortices_.get(); }
 
+  // The potential flow's forward-speed terms that the linear rest leaves out (flowStationSpeedTerms).
+  Vec3d speedTerms(const Kinematics& k, Vec3d* quadratic) const {
+    if (!flow_->hasBody()) return Vec3d::Zero();
+    const Domain& d = flow_->domain();
+    const auto& psi_def = flow_->bodyStreamFunction();
+    if (psi_def.size() != d.size()) return Vec3d::Zero();
+    const auto f = flow_->solveBoundary(phi_, k.v);
+    const cplx ref = spec_.flow.ref;
+    const std::size_t np = d.body.size() - 1;
+    std::vector<double> slip(np), vdef(np);
+    Vec3d q = Vec3d::Zero();
+    for (std::size_t j = 0; j < np; ++j) {
+      const cplx a = d.z[d.body[j]], b = d.z[d.body[j + 1]], dz = b - a, m = 0.5 * (a + b), r = m - ref;
+      const double ds = std::abs(dz);
+      const cplx t = dz / ds, vb = cplx(k.v(0), k.v(1)) + cplx(0, 1) * k.v(2) * r;
+      slip[j] = (f[d.body[j + 1]].real() - f[d.body[j]].real()) / ds - (vb * std::conj(t)).real();
+      vdef[j] = (psi_def[d.body[j + 1]] - psi_def[d.body[j]]) / ds;
+      // The body-frame quadratic pressure rho |u_r|^2 / 2, u_r = U t + V_def n relative to the body frame.
+      const cplx nds = cplx(0, -1) * dz;
+      const double p = 0.5 * spec_.flow.rho * (slip[j] * slip[j] + vdef[j] * vdef[j]);
+      q += p * Vec3d(nds.real(), nds.imag(), r.real() * nds.imag() - r.imag() * nds.real());
+    }
+    if (quadratic) *quadratic = q;
+    // d(u . n)/dt at a fixed point on the deforming wall is the rate following the wall (the body
+    // condition of phi_t) minus V_def d u_n / dn = V_def (d u_t / ds + kappa u_n); its rigid part vanishes,
+    // so the term is rho int X_k V_def dU / ds ds (U the slip relative to the body frame; the
+    // curvature's V_def^2 part, a mean load, is left out), at the interior nodes.
+    for (std::size_t i = 1; i < np; ++i) {
+      const double v = 0.5 * (vdef[i - 1] + vdef[i]);
+      for (int m = 0; m < 3; ++m) q(m) += spec_.flow.rho * flow_->modePotential(m)[d.body[i]].real() * v * (slip[i] - slip[i - 1]);
+    }
+    return q;
+  }
+
   void save(CheckpointWriter& w) const override {
     w.tag("flow-station");
     w.u64(spec_.seed);
@@ -496,6 +530,12 @@ private:
 }  // namespace
 
 std::unique_ptr<StationModel> makeFlowStation(const StationSpec& spec) { return std::make_unique<FlowStation>(spec); }
+
+Vec3d flowStationSpeedTerms(StationModel& m, const Kinematics& k, Vec3d* quadratic) {
+  auto* f = dynamic_cast<FlowStation*>(&m);
+  if (quadratic) *quadratic = Vec3d::Zero();
+  return f ? f->speedTerms(k, quadratic) : Vec3d::Zero();
+}
 
 vortex::StationVortices* flowStationVortices(StationModel& m) {
   auto* f = dynamic_cast<FlowStation*>(&m);

@@ -74,5 +74,11 @@ class StationVortices;
 // The vortices of a viscous flow station (nullptr: inviscid, another model, or no body yet), for
 // diagnostics and tests.
 vortex::StationVortices* flowStationVortices(StationModel& m);
+// Diagnostic (solver/section/README.md, "Vortex-force load"): the forward-speed terms of the potential
+// flow of a deforming section that the linear rest leaves out, for the state at the last loads() and the
+// body velocity k.v: the body-frame quadratic pressure rho int |u_r|^2 / 2 N ds and the fixed-point
+// correction of d(u . n)/dt, rho int X_k V_def dU/ds ds (the first alone in *quadratic). Zero for a
+// section at rest or another model.
+Vec3d flowStationSpeedTerms(StationModel& m, const Kinematics& k, Vec3d* quadratic = nullptr);
 
 }  // namespace ssfsrvm::section

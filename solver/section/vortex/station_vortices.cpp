@@ -199,7 +199,13 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
   const bool sheets = layer_ == WallLayer::Sheets && flow.hasBody();
   std::vector<double> sheet_u, sheet_v;
   if (sheets) {
-    chain_ = WallChain::of(d, surface_band_ * core_, corner_angle_);
+    WallChain next = WallChain::of(d, surface_band_ * core_, corner_angle_);
+    // A deforming section (forward speed): the wall moves along its normal, and so does the fluid on
+    // it, so each sheet goes to the nearest point of the new wall. Kept at its arclength from the
+    // starboard waterline instead, a growing girth slid the whole layer toward starboard (a heel of
+    // 1.7 degrees in the KVLCC2 run at 15.5 kn).
+    if (remap_sheets_ && chain_.panels() > 0 && sheets_.size() > 0 && next.node != chain_.node) remapSheets(chain_, next);
+    chain_ = std::move(next);
     ref_ = flow.spec().ref, reach_ = 0;  // for the released blobs' frame weight (as in step 2)
     for (int k : d.body) reach_ = std::max(reach_, std::abs(d.z[k] - ref_));
     const auto f = flow.solveBoundary(phi, vel);
@@ -366,11 +372,31 @@ void StationVortices::moveSheets(const SectionFlow& flow, const Vec3d& vel, cons
   }
 }
 
+void StationVortices::remapSheets(const WallChain& from, const WallChain& to) {
+  std::vector<double> s = sheets_.arcs();
+  for (double& sj : s) {
+    const cplx p = from.point(sj, 0);
+    double best = 1e300;
+    for (std::size_t k = 0; k < to.panels(); ++k) {
+      const cplx a = to.node[k], ab = to.node[k + 1] - a;
+      const double u = std::clamp(((p - a) * std::conj(ab)).real() / std::norm(ab), 0.0, 1.0);
+      const double e = std::norm(p - (a + u * ab));
+      if (e < best) best = e, sj = to.arc[k] + u * to.length(k);
+    }
+  }
+  sheets_.set(std::move(s), sheets_.heights(), sheets_.strengths(), sheets_.lengths());
+}
+
 Vec3d StationVortices::sheetForce(const SectionFlow& flow, const std::vector<double>& u, const std::vector<double>& v) const {
   // -rho sum Gamma (e_z x u) . grad X_k with grad X_k at the wall point (the sheets are a fraction of a
   // panel off it): dX_k/ds along t from the mode potential, n_k along n (dX_k/dn = n_k on the body).
+  // u is relative to the body frame: the Prandtl velocity (relative to the wall) plus the wall's own
+  // deformation velocity V_def n (forward speed; the body stream function's rate d psi_def / ds), which
+  // gives the layer's -rho int U V_def dX_k/ds ds (solver/section/README.md, "Vortex-force load").
   const Domain& d = flow.domain();
   const cplx ref = flow.spec().ref;
+  const auto& psi_def = flow.bodyStreamFunction();
+  const bool deforming = deformation_velocity_ && psi_def.size() == d.size();
   Vec3d F = Vec3d::Zero();
   const auto& s = sheets_.arcs();
   for (std::size_t j = 0; j < s.size(); ++j) {
@@ -378,7 +404,8 @@ Vec3d StationVortices::sheetForce(const SectionFlow& flow, const std::vector<dou
     const cplx t = chain_.tangent[k], N = chain_.normal(k);
     const cplx r = chain_.point(s[j], sheets_.heights()[j]) - ref;
     const double nk[3] = {N.real(), N.imag(), r.real() * N.imag() - r.imag() * N.real()};
-    const cplx uj = u[j] * t + v[j] * N;
+    const double v_def = deforming ? (psi_def[d.body[k + 1]] - psi_def[d.body[k]]) / chain_.length(k) : 0.0;
+    const cplx uj = u[j] * t + (v[j] + v_def) * N;
     const double gamma = sheets_.strengths()[j] * sheets_.lengths()[j];
     for (int m = 0; m < 3; ++m) {
       const auto& fm = flow.modePotential(m);

@@ -172,6 +172,10 @@ public:
   // and passes are not used; wallLoad() stays the blobs' (a diagnostic: the sheets are not in it).
   void setWallLayer(WallLayer layer, double thickness = 0, double corner_angle = 1.0, int split = 8);
   WallLayer wallLayer() const { return layer_; }
+  // A deforming section (forward speed) with sheets: each sheet goes to the nearest point of the new
+  // wall, and the wall's deformation velocity is in the sheets' velocity of the vortex force (both on;
+  // off: the layer as before, for the comparison in tests/solver/section/vortex/test_station_vortices_speed.cpp).
+  void setDeformingWall(bool remap, bool deformation_velocity) { remap_sheets_ = remap, deformation_velocity_ = deformation_velocity; }
   const WallSheets& sheets() const { return sheets_; }
   // The sheets' points (wall point + y n on the section at rest) and circulations, for drawing.
   std::vector<cplx> sheetPositions() const;
@@ -227,6 +231,8 @@ private:
   void reflect(const SectionFlow& flow, const Contour* body, cplx from, cplx& to) const;
   // Sheets: their move and release into blobs (step 3 of wall_sheets.hpp), their vortex force.
   void moveSheets(const SectionFlow& flow, const Vec3d& vel, const std::vector<double>& u, const std::vector<double>& v, double dt);
+  void remapSheets(const WallChain& from, const WallChain& to);  // each sheet to the nearest point of the new wall
+  bool remap_sheets_ = true, deformation_velocity_ = true;
   Vec3d sheetForce(const SectionFlow& flow, const std::vector<double>& u, const std::vector<double>& v) const;
   void setBodyBox(const Contour* body);  // body_box_ for reflect's quick rejection
 

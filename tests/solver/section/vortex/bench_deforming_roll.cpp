@@ -1,7 +1,8 @@
 // The roll damping of one flow station whose section deforms as a passing hull's does
 // (deforming_roll.hpp), inviscid and viscous: the forward-speed load's potential limit.
 //   bench_deforming_roll VARIANT GROWTH [NU] [CYCLES] [PANELS] [AMPLITUDE] [SEED]
-// VARIANT: inviscid | quadratic (inviscid with -rho |u|^2 / 2) | sheets | blobs; GROWTH 1/s (beam and
+// VARIANT: inviscid | quadratic (inviscid with -rho |u|^2 / 2) | sheets | sheets-before | sheets-remap |
+// sheets-vdef | blobs; GROWTH 1/s (beam and
 // draft (1 + GROWTH (t - t_end)) times the midship's: > 0 a bow entering, < 0 a stern leaving).
 #include <Eigen/Core>
 #include <cstdio>
@@ -30,11 +31,20 @@ int main(int argc, char** argv) {
   s.seed = argc > 7 ? std::strtoull(argv[7], nullptr, 10) : 1;
   s.nu = nu;
   if (variant == "quadratic") s.quadratic_pressure = true;
-  if (variant == "sheets" || variant == "blobs") s.viscous = true, s.wall_layer = variant;
-  const auto r = test::deformingRoll(c, s);
+  // sheets-before: the deforming-wall terms off (sheets kept at their arclength, no V_def in their
+  // force); sheets-remap / sheets-vdef: one of them on.
+  bool remap = true, vdef = true;
+  std::string layer = variant;
+  if (variant == "sheets-before") remap = vdef = false, layer = "sheets";
+  if (variant == "sheets-remap") vdef = false, layer = "sheets";
+  if (variant == "sheets-vdef") remap = false, layer = "sheets";
+  if (layer == "sheets" || layer == "blobs") s.viscous = true, s.wall_layer = layer;
+  const auto r = test::deformingRoll(c, s, [&](vortex::StationVortices& v) { v.setDeformingWall(remap, vdef); });
   std::printf("%s growth %+.4f 1/s nu %.3g cycles %d panels %d amp %.3f: B44 %.5f N m s/m, viscous part %.5f "
-              "(vortex force %.5f, viscous term %.5f, slip %.5f; frame diagnostic %.5f)\n",
+              "(vortex force %.5f, viscous term %.5f, slip %.5f; frame diagnostic %.5f); potential speed terms %.5f (quadratic %.5f)\n",
               variant.c_str(), c.growth, nu, c.cycles, c.panels, c.amplitude, r.b44, r.b44_viscous, r.b44_parts[0], r.b44_parts[1],
-              r.b44_parts[2], r.b44_parts[3]);
+              r.b44_parts[2], r.b44_parts[3], r.b44_speed_terms, r.b44_speed_quadratic);
+  std::printf("  mean viscous part (%.4f, %.4f, %.5f), mean body-frame quadratic (%.4f, %.4f, %.5f)\n", r.mean_viscous(0),
+              r.mean_viscous(1), r.mean_viscous(2), r.mean_speed_quadratic(0), r.mean_speed_quadratic(1), r.mean_speed_quadratic(2));
   return 0;
 }

@@ -3,8 +3,8 @@
 // deforms as a passing hull's does: a rounded box whose beam and draft change linearly in time
 // (a bow entering the plane: growing; a stern leaving it: shrinking), re-given every step. The roll
 // damping is the energy the roll moment takes out over the window, B44 = -int M v dt / int v^2 dt,
-// M the roll moment of the station's loads (rest - A a, hydrostatics included: it is the same in every
-// variant, so differences between variants are hydrodynamic). Shared by bench_deforming_roll and
+// M the hydrodynamic roll moment of the station's loads (rest - A a without the hydrostatics of the
+// displaced section: with a changing section its restoring moment does work over a cycle). Shared by bench_deforming_roll and
 // test_station_vortices_speed.
 #include <cmath>
 #include <functional>
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "solver/section/flow_station.hpp"
+#include "solver/section/loads.hpp"
 #include "solver/section/shapes2d.hpp"
 #include "solver/section/vortex/station_vortices.hpp"
 
@@ -33,6 +34,9 @@ struct DeformingRollSpec {
 struct DeformingRoll {
   double b44 = 0;                   // N m s / m, from the station's roll moment
   double b44_viscous = 0;           // of its viscous part (SectionLoads::viscous)
+  double b44_speed_terms = 0;       // of flowStationSpeedTerms (the potential flow's terms the linear rest leaves out)
+  double b44_speed_quadratic = 0;   // its body-frame quadratic pressure
+  Vec3d mean_viscous = Vec3d::Zero(), mean_speed_quadratic = Vec3d::Zero();  // means over the window
   double b44_parts[4] = {0, 0, 0, 0};  // vortexLoad's parts: vortex force, viscous term, slip, frame diagnostic
   std::vector<double> t, moment;    // the roll moment at every step of the window
 };
@@ -73,7 +77,9 @@ inline DeformingRoll deformingRoll(const DeformingRollSpec& c, const StationSpec
   const int steps = static_cast<int>(std::lround(c.cycles * c.period / c.dt));
   const int from = static_cast<int>(std::lround((c.cycles - c.analysed) * c.period / c.dt));
   DeformingRoll out;
-  double v2 = 0, p = 0, pv = 0, pp[4] = {0, 0, 0, 0};
+  double v2 = 0, p = 0, pv = 0, pst = 0, psq = 0, pp[4] = {0, 0, 0, 0};
+  Vec3d quad;
+  int count = 0;
   for (int n = 0; n <= steps; ++n) {
     const double t = n * c.dt;
     st->setSection({section(t)}, ref);
@@ -81,10 +87,15 @@ inline DeformingRoll deformingRoll(const DeformingRollSpec& c, const StationSpec
       if (auto* v = flowStationVortices(*st)) configure(*v);
     const Kinematics k = motion(t);
     const SectionLoads l = st->loads(t, k);
-    const double m = (l.rest - l.added_mass * k.a)(2);
+    const Contour body = section(t);
+    const Vec3d hydrostatic =
+        hydrostaticLoads(moved(body, Vec2(ref.real(), ref.imag()), k.x(2), k.x(0), k.x(1)), ref + cplx(k.x(0), k.x(1)), s.flow.rho, s.flow.g);
+    const double m = (l.rest - hydrostatic - l.added_mass * k.a)(2);
     if (n >= from && n < steps) {
       const double v = k.v(2);
-      v2 += v * v, p += -m * v, pv += -l.viscous(2) * v;
+      v2 += v * v, p += -m * v, pv += -l.viscous(2) * v, pst += -flowStationSpeedTerms(*st, k, &quad)(2) * v;
+      psq += -quad(2) * v;
+      out.mean_viscous += l.viscous, out.mean_speed_quadratic += quad, ++count;
       if (const auto* sv = flowStationVortices(*st); sv && sv->hasVortexLoad()) {
         pp[0] += -sv->vortexLoadForce()(2) * v, pp[1] += -sv->vortexLoadViscous()(2) * v;
         pp[2] += -sv->vortexLoadSlip()(2) * v, pp[3] += -sv->vortexLoadFrame()(2) * v;
@@ -94,7 +105,8 @@ inline DeformingRoll deformingRoll(const DeformingRollSpec& c, const StationSpec
     if (n == steps) break;
     st->advance(t, c.dt, StepMotion{k, motion(t + c.dt), c.dt});
   }
-  out.b44 = p / v2, out.b44_viscous = pv / v2;
+  out.mean_viscous /= std::max(count, 1), out.mean_speed_quadratic /= std::max(count, 1);
+  out.b44 = p / v2, out.b44_viscous = pv / v2, out.b44_speed_terms = pst / v2, out.b44_speed_quadratic = psq / v2;
   for (int i = 0; i < 4; ++i) out.b44_parts[i] = pp[i] / v2;
   return out;
 }
