@@ -39,3 +39,9 @@ target_link_libraries(bench_oscillating_plate PRIVATE ssfsrvm_solver ssfsrvm_war
 # viscous forward-speed load against the inviscid one (not a test; `--target bench_deforming_roll`).
 add_executable(bench_deforming_roll EXCLUDE_FROM_ALL bench_deforming_roll.cpp)
 target_link_libraries(bench_deforming_roll PRIVATE ssfsrvm_solver ssfsrvm_warnings)
+
+# The sheets on a deforming section (forward speed; deforming_roll.hpp).
+ssfsrvm_add_gtest(test_solver_section_vortex_speed
+  SOURCES test_station_vortices_speed.cpp
+  LIBS ssfsrvm_solver)
+target_include_directories(test_solver_section_vortex_speed PRIVATE ${CMAKE_SOURCE_DIR}/tests)
