@@ -451,7 +451,8 @@ void addSectionCommand(CLI::App& app, Runner& run) {
       "cylinder",
       "Impulsively started circular cylinder (Koumoutsakos & Leonard 1995) by the random vortex method: R = 1 m, "
       "U = 1 m/s, nu = 2 U R / Re, no free surface (circle theorem for the irrotational part, Kelvin kept by the "
-      "creation); drag from the fluid impulse, ensemble over seeds. T = U t / R, Cd = D / (rho U^2 R).");
+      "creation); drag from the fluid impulse (cd) and from the vortex force (cd_vortex, the load with the sheet layer), "
+      "ensemble over seeds. T = U t / R, Cd = D / (rho U^2 R).");
   static section::vortex::CylinderSpec cs;
   static bool cjson = false;
   cc->add_option("--re", cs.re, "Reynolds number on the diameter")->required();
@@ -485,6 +486,8 @@ void addSectionCommand(CLI::App& app, Runner& run) {
         j["T"] = r.T;
         j["cd_mean"] = r.cd_mean;
         j["cd_std"] = r.cd_std;
+        j["cd_vortex_mean"] = r.cd_vortex_mean;
+        j["cd_vortex_std"] = r.cd_vortex_std;
         j["seeds"] = cs.seeds;
         j["panels"] = r.panels;
         j["dt"] = r.dt;
@@ -502,8 +505,10 @@ void addSectionCommand(CLI::App& app, Runner& run) {
         fmt::print("impulsive cylinder Re {}: {} seeds, {} panels, dt {} R/U, core {:.4g} R, wall layer {}, {} blobs and {} sheets "
                    "at the end, circulation residual {:.2g} m^2/s, {:.1f} s\n",
                    cs.re, cs.seeds, r.panels, r.dt, r.core, cyl_layer, r.blobs_end, r.sheets_end, r.budget_residual, r.seconds);
-        fmt::print("{:>6} {:>9} {:>9}\n", "T", "cd_mean", "cd_std");
-        for (std::size_t i = 0; i < r.T.size(); ++i) fmt::print("{:6.2f} {:9.4f} {:9.4f}\n", r.T[i], r.cd_mean[i], r.cd_std[i]);
+        fmt::print("{:>6} {:>9} {:>9} {:>9} {:>9}   (cd: the impulse's; cd_vortex: the vortex force's)\n", "T", "cd_mean", "cd_std",
+                   "cd_vortex", "std");
+        for (std::size_t i = 0; i < r.T.size(); ++i)
+          fmt::print("{:6.2f} {:9.4f} {:9.4f} {:9.4f} {:9.4f}\n", r.T[i], r.cd_mean[i], r.cd_std[i], r.cd_vortex_mean[i], r.cd_vortex_std[i]);
       }
       return 0;
     };

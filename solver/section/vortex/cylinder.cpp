@@ -30,17 +30,18 @@ CylinderResult runImpulsiveCylinder(const CylinderSpec& c) {
   const int steps = static_cast<int>(std::lround(c.t_end / r.dt));
   const int half = std::max(1, static_cast<int>(std::lround(0.5 * c.window / r.dt)));
   for (double T = c.t_step; T + half * r.dt <= c.t_end + 1e-9; T += c.t_step) r.T.push_back(T);
-  std::vector<std::vector<double>> cd(r.T.size()), cdv(r.T.size());
+  std::vector<std::vector<double>> cd(r.T.size()), cdv(r.T.size()), cdl(r.T.size());
   double blobs = 0, sheets = 0;
   for (int k = 0; k < c.seeds; ++k) {
     s.seed = c.first_seed + static_cast<std::uint64_t>(k);
     MappedRvm m(s);
     r.core = m.core();
-    std::vector<double> ix{0.0}, fv;  // fv[n]: the vortex force at t = n dt (after step n + 1's creation)
+    std::vector<double> ix{0.0}, fv, fl;  // fv[n], fl[n]: the vortex force and the Lamb sum at t = n dt (after step n + 1's creation)
     for (int n = 0; n < steps; ++n) {
       m.step(cplx(-1, 0), cplx(-1, 0));
       ix.push_back(m.impulse().real());
       fv.push_back(m.vortexForce().real());
+      fl.push_back(m.vortexLamb().real());
     }
     for (std::size_t g = 0; g < r.T.size(); ++g) {
       const int n = static_cast<int>(std::lround(r.T[g] / r.dt));
@@ -53,9 +54,10 @@ CylinderResult runImpulsiveCylinder(const CylinderSpec& c) {
         st += tq, si += iq, stt += tq * tq, sti += tq * iq;
       }
       cd[g].push_back(-(cnt * sti - st * si) / (cnt * stt - st * st));
-      double f = 0;
-      for (int q = a; q < b; ++q) f += fv[static_cast<std::size_t>(q)];
+      double f = 0, l = 0;
+      for (int q = a; q < b; ++q) f += fv[static_cast<std::size_t>(q)], l += fl[static_cast<std::size_t>(q)];
       cdv[g].push_back(f / (b - a));
+      cdl[g].push_back(l / (b - a));
     }
     blobs += static_cast<double>(m.size());
     sheets += static_cast<double>(m.sheetCount());
@@ -75,6 +77,8 @@ CylinderResult runImpulsiveCylinder(const CylinderSpec& c) {
   };
   meanStd(cd, r.cd_mean, r.cd_std);
   meanStd(cdv, r.cd_vortex_mean, r.cd_vortex_std);
+  std::vector<double> lamb_std;
+  meanStd(cdl, r.cd_lamb_mean, lamb_std);
   r.blobs_end = static_cast<std::size_t>(blobs / c.seeds);
   r.sheets_end = static_cast<std::size_t>(sheets / c.seeds);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

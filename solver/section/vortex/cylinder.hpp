@@ -32,6 +32,9 @@ struct CylinderResult {
   std::vector<double> T, cd_mean, cd_std;
   // The vortex force (mapped_rvm.hpp; no creation jump), its mean over the same window: seed mean and std.
   std::vector<double> cd_vortex_mean, cd_vortex_std;
+  // Diagnostic: the x part of sum Gamma e_z x u (MappedRvm::vortexLamb) over the same window, seed mean:
+  // the impulse rate and the vortex force differ by it (zero in the continuum with no-slip).
+  std::vector<double> cd_lamb_mean;
   int panels = 0;
   double dt = 0, core = 0, nu = 0;
   std::size_t blobs_end = 0;    // mean over seeds

@@ -24,9 +24,10 @@ int main(int argc, char** argv) {
   if (argc > 8) c.first_seed = std::strtoull(argv[8], nullptr, 10);
   if (argc > 9) c.sheet_walks = std::atof(argv[9]);
   const CylinderResult r = runImpulsiveCylinder(c);
-  std::printf("# T cd_impulse std cd_vortex_force std\n");
+  std::printf("# T cd_impulse std cd_vortex_force std lamb_x\n");
   for (std::size_t i = 0; i < r.T.size(); ++i)
-    std::printf("%.2f %.4f %.4f %.4f %.4f\n", r.T[i], r.cd_mean[i], r.cd_std[i], r.cd_vortex_mean[i], r.cd_vortex_std[i]);
+    std::printf("%.2f %.4f %.4f %.4f %.4f %.4f\n", r.T[i], r.cd_mean[i], r.cd_std[i], r.cd_vortex_mean[i], r.cd_vortex_std[i],
+                r.cd_lamb_mean[i]);
   std::printf("panels %d dt %g core %g blobs %zu sheets %zu delta_L %g residual %g seconds %.1f\n", r.panels, r.dt, r.core, r.blobs_end,
               r.sheets_end, r.sheet_thickness, r.budget_residual, r.seconds);
   return 0;
