@@ -411,13 +411,16 @@ public:
     const auto f = flow_->solveBoundary(phi_, k.v);
     const cplx ref = spec_.flow.ref;
     const std::size_t np = d.body.size() - 1;
+    // With vortices: the outer slip the wall layer sees (the blobs' velocity added).
+    std::vector<double> outer;
+    if (vortices_) outer = vortices_->slip(*flow_, f, k.v);
     std::vector<double> slip(np), vdef(np);
     Vec3d q = Vec3d::Zero();
     for (std::size_t j = 0; j < np; ++j) {
       const cplx a = d.z[d.body[j]], b = d.z[d.body[j + 1]], dz = b - a, m = 0.5 * (a + b), r = m - ref;
       const double ds = std::abs(dz);
       const cplx t = dz / ds, vb = cplx(k.v(0), k.v(1)) + cplx(0, 1) * k.v(2) * r;
-      slip[j] = (f[d.body[j + 1]].real() - f[d.body[j]].real()) / ds - (vb * std::conj(t)).real();
+      slip[j] = outer.size() == np ? outer[j] : (f[d.body[j + 1]].real() - f[d.body[j]].real()) / ds - (vb * std::conj(t)).real();
       vdef[j] = (psi_def[d.body[j + 1]] - psi_def[d.body[j]]) / ds;
       // The body-frame quadratic pressure rho |u_r|^2 / 2, u_r = U t + V_def n relative to the body frame.
       const cplx nds = cplx(0, -1) * dz;
