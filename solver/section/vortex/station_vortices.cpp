@@ -201,9 +201,9 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
   if (sheets) {
     WallChain next = WallChain::of(d, surface_band_ * core_, corner_angle_);
     // A deforming section (forward speed): the wall moves along its normal, and so does the fluid on
-    // it, so each sheet goes to the nearest point of the new wall. Kept at its arclength from the
-    // starboard waterline instead, a growing girth slid the whole layer toward starboard (a heel of
-    // 1.7 degrees in the KVLCC2 run at 15.5 kn).
+    // it, so each sheet goes to the nearest point of the new wall (kept at its arclength from the
+    // starboard waterline, a growing girth slides the layer toward starboard; on a box growing by 8 %/s
+    // the mean roll moment did not show it beyond the walk's noise: not measured to matter).
     if (remap_sheets_ && chain_.panels() > 0 && sheets_.size() > 0 && next.node != chain_.node) remapSheets(chain_, next);
     chain_ = std::move(next);
     ref_ = flow.spec().ref, reach_ = 0;  // for the released blobs' frame weight (as in step 2)
