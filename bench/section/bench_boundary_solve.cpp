@@ -27,6 +27,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <array>
+#include <algorithm>
 #include <mutex>
 #include <nlohmann/json.hpp>
 
@@ -170,7 +172,8 @@ SequenceRow measureSequence(int panels, int sections, double dr, int refactor_it
   for (std::size_t i = 0; i < pk.size(); ++i) pk[i] = std::sin(0.1 * static_cast<double>(i)), sk[i] = std::cos(0.3 * static_cast<double>(i));
   // The solver alone, per section (section 0 builds the first reference, not timed), the three
   // interleaved section by section (a shared machine's load drifts).
-  std::shared_ptr<const CauchySolver> ref = std::make_shared<CauchySolver>(doms.front(), blk);
+  std::shared_ptr<CauchySolver> ref = std::make_shared<CauchySolver>(doms.front(), blk);
+  ref->prepareAsReference();  // as SectionFlow does (its cost is in the reference column when it refactorises)
   for (int k = 1; k <= sections; ++k) {
     const Domain& d = doms[static_cast<std::size_t>(k)];
     std::unique_ptr<CauchySolver> a, b;
@@ -183,6 +186,7 @@ SequenceRow measureSequence(int panels, int sections, double dr, int refactor_it
     r.block += cpuSeconds() - t0;
     t0 = cpuSeconds();
     c = std::make_shared<CauchySolver>(d, blk, ref, refactor_iterations);
+    if (!c->usesReference()) c->prepareAsReference();
     r.refd += cpuSeconds() - t0;
     r.probe_max = std::max(r.probe_max, c->probeIterations());
     if (!c->usesReference()) ref = c, ++r.refactorised;
@@ -365,6 +369,109 @@ void replayWithFixedBlock(const std::map<long, std::vector<std::pair<std::vector
               cpu[0] / steps, fixed_from, cpu[1] / steps, cpu[0] / cpu[1], worst);
 }
 
+// The same recorded sections through SectionFlow directly, as a flow station steps them (a new flow
+// per changed section with the surface state interpolated onto it, the loads' evaluation, one RK4
+// step; the station's deformation stream function left out and a body velocity given instead, the
+// same in every variant), three ways
+// plane by plane alternately: the default layout, the fixed block, the fixed block with the reference
+// path (FlowSpec::reference_solve, each plane passing its flow's reference() on: what the station
+// does once it passes it, see bench/README.md). CPU per step over all planes; solves counted.
+void replayWithReference(const std::map<long, std::vector<std::pair<std::vector<Contour>, cplx>>>& sections,
+                         const FlowSpec& tank, double dt, int steps) {
+  double widest = 0;
+  for (const auto& [id, v] : sections)
+    for (const auto& sec : v)
+      for (const auto& loop : sec.first)
+        for (const auto& p : loop.points)
+          if (p.y() <= 0) widest = std::max(widest, std::abs(p.x()));
+  const double fixed_from = widest + 2 * tank.domain.fs_dx_near;
+  double cpu[3] = {0, 0, 0};
+  long solves[3] = {0, 0, 0}, changed = 0, by_reference = 0, iterations = 0, ref_solves = 0, fallbacks = 0;
+  std::map<long, Vec3d> rest[3];
+  for (const auto& [id, v] : sections) {
+    for (int variant = 0; variant < 3; ++variant) {
+      FlowSpec f = tank;
+      f.domain.fs_fixed_from = variant == 0 ? 0.0 : fixed_from;
+      f.reference_solve = variant == 2;
+      std::unique_ptr<SectionFlow> flow;
+      Eigen::VectorXd eta, phi;
+      const std::vector<Contour>* last = nullptr;
+      double t = 0;
+      const double t0 = cpuSeconds();
+      for (const auto& sec : v) {
+        const Contour* body = nullptr;
+        for (const auto& loop : sec.first) {
+          double zmin = 1e300;
+          for (const auto& p : loop.points) zmin = std::min(zmin, p.y());
+          if (zmin < 0) body = &loop;
+        }
+        bool same = last && last->size() == sec.first.size();
+        for (std::size_t k = 0; same && k < sec.first.size(); ++k) same = (*last)[k].points == sec.first[k].points;
+        if (!flow || !same) {
+          FlowSpec fk = f;
+          fk.ref = sec.second;
+          auto next = std::make_unique<SectionFlow>(body, fk, nullptr, flow ? flow->reference() : nullptr);
+          const auto m = static_cast<Eigen::Index>(next->surfaceSize());
+          Eigen::VectorXd e = Eigen::VectorXd::Zero(m), p = e;
+          if (flow) {  // linear in y from the old surface nodes (sorted)
+            std::vector<std::array<double, 3>> old;
+            for (std::size_t i = 0; i < flow->surfaceSize(); ++i)
+              old.push_back({flow->surfaceY(i), eta(static_cast<Eigen::Index>(i)), phi(static_cast<Eigen::Index>(i))});
+            std::sort(old.begin(), old.end());
+            for (Eigen::Index i = 0; i < m; ++i) {
+              const double y = next->surfaceY(static_cast<std::size_t>(i));
+              auto it = std::lower_bound(old.begin(), old.end(), std::array<double, 3>{y, -1e300, -1e300});
+              if (it == old.begin()) e(i) = old.front()[1], p(i) = old.front()[2];
+              else if (it == old.end()) e(i) = old.back()[1], p(i) = old.back()[2];
+              else {
+                const auto& b = *it;
+                const auto& a = *(it - 1);
+                const double w = b[0] > a[0] ? (y - a[0]) / (b[0] - a[0]) : 0.0;
+                e(i) = a[1] + w * (b[1] - a[1]), p(i) = a[2] + w * (b[2] - a[2]);
+              }
+            }
+          }
+          if (flow) {
+            solves[variant] += flow->solver().solveCount();
+            if (variant == 2) iterations += flow->solver().iterationCount(), fallbacks += flow->solver().fallbackCount();
+          }
+          flow = std::move(next), eta = e, phi = p;
+          if (variant == 2 && body) {
+            ++changed;
+            if (flow->solver().usesReference()) ++by_reference;
+          }
+        }
+        last = &sec.first;
+        // A body moving (sway, heave, roll rate) so that every solve has data (a body at rest in calm
+        // water without the deformation's stream function would give zero right-hand sides).
+        const Vec3d vel(0.01, 0.01, 0.05);
+        if (flow->hasBody()) rest[variant][id] = flow->evaluate(t, eta, phi, vel).rest;
+        stepSurfaceRk4(*flow, t, dt, eta, phi, [&](double) { return vel; });
+        t += dt;
+      }
+      cpu[variant] += cpuSeconds() - t0;
+      if (flow) {
+        solves[variant] += flow->solver().solveCount();
+        if (variant == 2) iterations += flow->solver().iterationCount(), fallbacks += flow->solver().fallbackCount();
+      }
+    }
+  }
+  double worst = 0, largest = 0;
+  for (const auto& [id, r0] : rest[1]) largest = std::max(largest, r0.norm()), worst = std::max(worst, (rest[2][id] - r0).norm());
+  worst = largest > 0 ? worst / largest : 0.0;
+  (void)ref_solves;
+  std::printf("  replay through SectionFlow (the station's rebuild, interpolation, loads' evaluation, RK4 step), %zu planes:\n",
+              sections.size());
+  std::printf("    CPU per step, all planes: default layout %.4f s, fixed block %.4f s, fixed block + reference %.4f s: "
+              "%.2fx / %.2fx on the two; solves per step %.1f / %.1f / %.1f\n",
+              cpu[0] / steps, cpu[1] / steps, cpu[2] / steps, cpu[0] / cpu[2], cpu[1] / cpu[2],
+              static_cast<double>(solves[0]) / steps, static_cast<double>(solves[1]) / steps, static_cast<double>(solves[2]) / steps);
+  std::printf("    changed sections with a body %ld, of them on the reference path %ld; preconditioned iterations %ld (%.2f per solve of "
+              "the run), fallbacks %ld; final rest forces, reference against block: up to %.2g of the largest plane's\n",
+              changed, by_reference, iterations, solves[2] > 0 ? static_cast<double>(iterations) / static_cast<double>(solves[2]) : 0.0,
+              fallbacks, worst);
+}
+
 int forwardSpeedCase(const std::string& file, const std::vector<std::string>& sets, int steps, int planes) {
   using namespace ssfsrvm::cases;
   const auto out = std::filesystem::temp_directory_path() / ("bench_boundary_solve_" + std::to_string(::getpid()));
@@ -474,6 +581,7 @@ int forwardSpeedCase(const std::string& file, const std::vector<std::string>& se
                 contour);
   }
   replayWithFixedBlock(rec->sections, f, c.dt, steps);
+  replayWithReference(rec->sections, f, c.dt, steps);
   return 0;
 }
 }  // namespace

@@ -333,37 +333,36 @@ bool CauchySolver::referenceFits(const CauchySolver& r) const {
 }
 
 namespace {
-// A x for a few columns x, the matrix read once (Eigen's GEMM would pack the whole matrix for each
-// product, which costs more than the product when x has 1-4 columns).
-Eigen::MatrixXd skinnyProduct(const Eigen::MatrixXd& a, const Eigen::MatrixXd& x) {
-  Eigen::MatrixXd y(a.rows(), x.cols());
-  if (x.cols() == 1) {
-    y.col(0).noalias() = a * x.col(0);
-    return y;
-  }
-  y.setZero();
-  const Eigen::Index n = a.rows(), m = a.cols();
-  Eigen::Index j = 0;
-  // Four columns of a at a time into each column of y (a read once from memory, then from L1).
+// y = A x for a few columns x (column-major, n x m, x m x c), A read once: four of its columns at a
+// time into each column of y. Eigen's GEMM packs the whole matrix for each product (more than the
+// product costs for 1-4 columns) and this build's Eigen kernels are SSE2; the clones run AVX-512.
+SSFSRVM_CAUCHY_CLONES void skinnyKernel(const double* __restrict a, std::ptrdiff_t n, std::ptrdiff_t m,
+                                        const double* __restrict x, std::ptrdiff_t c, double* __restrict y) {
+  for (std::ptrdiff_t i = 0; i < n * c; ++i) y[i] = 0;
+  std::ptrdiff_t j = 0;
   for (; j + 4 <= m; j += 4) {
-    const double *__restrict a0 = a.col(j).data(), *__restrict a1 = a.col(j + 1).data(), *__restrict a2 = a.col(j + 2).data(),
-                 *__restrict a3 = a.col(j + 3).data();
-    for (Eigen::Index c = 0; c < x.cols(); ++c) {
-      const double x0 = x(j, c), x1 = x(j + 1, c), x2 = x(j + 2, c), x3 = x(j + 3, c);
-      double* __restrict yc = y.col(c).data();
+    const double *a0 = a + j * n, *a1 = a0 + n, *a2 = a1 + n, *a3 = a2 + n;
+    for (std::ptrdiff_t k = 0; k < c; ++k) {
+      const double x0 = x[k * m + j], x1 = x[k * m + j + 1], x2 = x[k * m + j + 2], x3 = x[k * m + j + 3];
+      double* yk = y + k * n;
 #pragma omp simd
-      for (Eigen::Index i = 0; i < n; ++i) yc[i] += a0[i] * x0 + a1[i] * x1 + a2[i] * x2 + a3[i] * x3;
+      for (std::ptrdiff_t i = 0; i < n; ++i) yk[i] += a0[i] * x0 + a1[i] * x1 + a2[i] * x2 + a3[i] * x3;
     }
   }
   for (; j < m; ++j) {
-    const double* __restrict aj = a.col(j).data();
-    for (Eigen::Index c = 0; c < x.cols(); ++c) {
-      const double xc = x(j, c);
-      double* __restrict yc = y.col(c).data();
+    const double* aj = a + j * n;
+    for (std::ptrdiff_t k = 0; k < c; ++k) {
+      const double xk = x[k * m + j];
+      double* yk = y + k * n;
 #pragma omp simd
-      for (Eigen::Index i = 0; i < n; ++i) yc[i] += aj[i] * xc;
+      for (std::ptrdiff_t i = 0; i < n; ++i) yk[i] += aj[i] * xk;
     }
   }
+}
+
+Eigen::MatrixXd skinnyProduct(const Eigen::MatrixXd& a, const Eigen::MatrixXd& x) {
+  Eigen::MatrixXd y(a.rows(), x.cols());
+  skinnyKernel(a.data(), a.rows(), a.cols(), x.data(), x.cols(), y.data());
   return y;
 }
 }  // namespace
@@ -377,9 +376,14 @@ Eigen::MatrixXd CauchySolver::schurProduct(const Eigen::MatrixXd& v) const {
 Eigen::MatrixXd CauchySolver::precondition(const Eigen::MatrixXd& v) const {
   // S_ref^-1 column by column (two triangular solves each; a solve with several columns goes
   // through the blocked GEMM path, slower for so few).
+  if (ref_->s_inv_.size() > 0) return skinnyProduct(ref_->s_inv_, v);
   Eigen::MatrixXd y(v.rows(), v.cols());
   for (Eigen::Index c = 0; c < v.cols(); ++c) y.col(c) = ref_->lu_s_.solve(v.col(c));
   return y;
+}
+
+void CauchySolver::prepareAsReference() {
+  if (block_ && !ref_ && lu_s_.rows() > 0 && s_inv_.size() == 0) s_inv_ = lu_s_.inverse();
 }
 
 bool CauchySolver::schurIterate(const Eigen::MatrixXd& g, Eigen::MatrixXd& x, long& iterations, double* first) const {

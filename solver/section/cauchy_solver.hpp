@@ -70,6 +70,11 @@ public:
   CauchySolver(const Domain& domain, std::shared_ptr<const FixedBlock> block, std::shared_ptr<const CauchySolver> reference,
                int refactor_iterations = kRefactorIterations);
   bool usesReference() const { return ref_ != nullptr; }
+  // A factorised block-path solver about to serve as a reference: forms S^-1 (2 n_B^3 once), so
+  // that each preconditioning is one product instead of two triangular solves. The solvers
+  // preconditioned by it then take other bits than by the LU: a run (and its restore) must prepare
+  // every reference alike (SectionFlow does).
+  void prepareAsReference();
   static constexpr double kReferenceTol = 1e-13;
   static constexpr int kRefactorIterations = 8;
   // Iterations of the probe (0 when no reference was tried or it did not fit).
@@ -160,6 +165,7 @@ private:
   static constexpr int kGmresDepth = 12, kGmresCycles = 3;
   std::shared_ptr<const CauchySolver> ref_;
   Eigen::MatrixXd a_fb_, a_bb_;
+  Eigen::MatrixXd s_inv_;  // S^-1 once prepareAsReference has run
   mutable std::unique_ptr<CauchySolver> own_;
   std::unique_ptr<std::mutex> own_mutex_ = std::make_unique<std::mutex>();
   int probe_iterations_ = 0;

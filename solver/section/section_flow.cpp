@@ -55,7 +55,10 @@ SectionFlow::SectionFlow(const Contour* body, const FlowSpec& spec, std::shared_
     else
       solver_ = block ? std::make_shared<CauchySolver>(dom, std::move(block)) : std::make_shared<CauchySolver>(dom);
     if (by_reference && solver_->usesReference()) reference_ = std::move(reference);
-    else if (by_reference && solver_->usesFixedBlock()) reference_ = std::make_shared<const FlowReference>(FlowReference{*body, solver_});
+    else if (by_reference && solver_->usesFixedBlock()) {
+      solver_->prepareAsReference();
+      reference_ = std::make_shared<const FlowReference>(FlowReference{*body, solver_});
+    }
   }
   // At construction, so that a flow rebuilt at a restore forms it at the same point (same bits).
   if (spec.known_map) solver_->formKnownMap();
@@ -100,6 +103,7 @@ std::shared_ptr<const FlowReference> SectionFlow::restoreReference(const Contour
   if (!block) return nullptr;
   auto solver = std::make_shared<CauchySolver>(dom, std::move(block));
   if (!solver->usesFixedBlock()) return nullptr;
+  solver->prepareAsReference();  // as the flow that made it the reference did
   return std::make_shared<const FlowReference>(FlowReference{section, std::move(solver)});
 }
 
