@@ -467,8 +467,9 @@ void addSectionCommand(CLI::App& app, Runner& run) {
   static std::string cyl_layer = "blobs";
   cc->add_option("--wall-layer", cyl_layer,
                  "Wall layer: blobs (the created row one panel off the wall) or sheets (Chorin's vortex sheets, "
-                 "delta_L = 4 sqrt(2 nu dt))")
+                 "delta_L = --sheet-walks sqrt(2 nu dt))")
       ->capture_default_str();
+  cc->add_option("--sheet-walks", cs.sheet_walks, "Sheet layer thickness delta_L in walk lengths sqrt(2 nu dt)")->capture_default_str();
   cc->add_flag("--json", cjson, "Print JSON (T, cd_mean, cd_std, parameters, circulation budget)");
   cc->callback([&run] {
     run = [] {
@@ -536,8 +537,9 @@ void addSectionCommand(CLI::App& app, Runner& run) {
   static std::string osc_layer = "blobs";
   oc->add_option("--wall-layer", osc_layer,
                  "Wall layer: blobs (the created row one panel off the wall) or sheets (Chorin's vortex sheets, "
-                 "delta_L = 4 sqrt(2 nu dt))")
+                 "delta_L = --sheet-walks sqrt(2 nu dt))")
       ->capture_default_str();
+  oc->add_option("--sheet-walks", os.sheet_walks, "Sheet layer thickness delta_L in walk lengths sqrt(2 nu dt)")->capture_default_str();
   oc->add_flag("--json", ojson, "Print JSON (phase, cd, cd_impulse, Morison fits, parameters)");
   oc->callback([&run] {
     run = [] {

@@ -25,7 +25,7 @@ struct CylinderSpec {
   double window = 1.0;    // in T, for dI/dt
   double t_step = 0.25;   // output grid in T
   bool wall_sheets = false;  // the wall layer: the blob row (false) or vortex sheets (mapped_rvm.hpp)
-  double sheet_walks = 4;    // delta_L in walk lengths sqrt(2 nu dt) (the station's rule)
+  double sheet_walks = 2;    // delta_L in walk lengths sqrt(2 nu dt): converged at 256 panels from 2 down (README; the station's 4 is not here)
 };
 
 struct CylinderResult {

@@ -61,6 +61,11 @@
 // about 2 y Gamma: created at the wall it adds none, so there is no creation jump), in the vortex force
 // with its Prandtl velocity u t + v n, and in the viscous term by its wall vorticity (diffused one more
 // step with its mirror image, WallSheets::wallVorticity). budget().blobs_total counts the sheets.
+// With sheets the vortex force is the load: the impulse rate exceeds it by rho sum Gamma e_z x u (the
+// Lamb sum, vortexLamb()), which vanishes only if every element moves with the velocity the others
+// induce; the sheets move with their Prandtl velocities, which the outer flow's vorticity does not
+// feel, and their own Lamb sum is about the outer slip's oint U^2 / 2 n ds (measured: 0.26-0.28 of
+// the Cd at 64 panels; solver/section/README.md, "Sheet wall layer in open water").
 #include <Eigen/Dense>
 #include <complex>
 #include <cstdint>

@@ -61,6 +61,8 @@ OscillatingCylinderResult runOscillatingCylinder(const OscillatingCylinderSpec& 
   s.nu = U * D / p.re;
   s.dt = period / spp;
   s.wall_sheets = p.wall_sheets;
+  if (!(p.sheet_walks > 0)) throw InputError("sheet thickness", fmt::format("must be a positive number of walk lengths ({})", p.sheet_walks));
+  s.sheet_thickness = p.sheet_walks * std::sqrt(2 * s.nu * s.dt);
   OscillatingCylinderResult r;
   r.nu = s.nu, r.dt = s.dt;
   auto vel = [&](double t) { return -U * std::cos(omega * t); };

@@ -31,6 +31,7 @@ struct OscillatingCylinderSpec {
   int bins = 50;
   double window = 0.05;  // periods, for dI*/dt
   bool wall_sheets = false;  // the wall layer: the blob row (false) or vortex sheets (mapped_rvm.hpp)
+  double sheet_walks = 2;    // delta_L in walk lengths sqrt(2 nu dt), as the impulsive cylinder's (cylinder.hpp)
 };
 
 struct OscillatingCylinderResult {

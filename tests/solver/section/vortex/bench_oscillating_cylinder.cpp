@@ -1,6 +1,6 @@
 // Convergence study of the in-line oscillating cylinder (solver/section/vortex/oscillating_cylinder)
 // against Dutsch et al. (1998) fig. 10. Usage:
-//   bench_oscillating_cylinder DATA_FILE RE KC PANELS STEPS_PER_PERIOD CYCLES ANALYSIS SEEDS [FIRST_SEED] [BINS] [WINDOW] [blobs|sheets]
+//   bench_oscillating_cylinder DATA_FILE RE KC PANELS STEPS_PER_PERIOD CYCLES ANALYSIS SEEDS [FIRST_SEED] [BINS] [WINDOW] [blobs|sheets] [SHEET_WALKS]
 // prints the phase-binned Cd (t/T, vortex force and its seed std, slope of I* and its seed std, full
 // impulse), the Morison fits and the vortex force's errors
 // against the data relative to its amplitude (numbers in the report / solver/section/README.md).
@@ -13,7 +13,7 @@
 int main(int argc, char** argv) {
   using namespace ssfsrvm::section::vortex;
   if (argc < 9) {
-    std::fprintf(stderr, "usage: %s DATA_FILE RE KC PANELS STEPS_PER_PERIOD CYCLES ANALYSIS SEEDS [FIRST_SEED] [BINS] [WINDOW] [blobs|sheets]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s DATA_FILE RE KC PANELS STEPS_PER_PERIOD CYCLES ANALYSIS SEEDS [FIRST_SEED] [BINS] [WINDOW] [blobs|sheets] [SHEET_WALKS]\n", argv[0]);
     return 2;
   }
   OscillatingCylinderSpec s;
@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   if (argc > 9) s.first_seed = std::strtoull(argv[9], nullptr, 10);
   if (argc > 10) s.bins = std::atoi(argv[10]);
   if (argc > 11) s.window = std::atof(argv[11]);
+  if (argc > 13) s.sheet_walks = std::atof(argv[13]);
   if (argc > 12) s.wall_sheets = parseWallLayer(argv[12], "wall layer (argument 12)") == WallLayer::Sheets;
   const OscillatingCylinderResult r = runOscillatingCylinder(s);
   for (std::size_t j = 0; j < r.phase.size(); ++j)

@@ -74,6 +74,8 @@ struct Kl95Case {
   int seeds;
   double t_end, t_last;      // run end; last compared grid point (both in T)
   double point_tol, mean_tol, peak_tol;  // relative; relative; absolute in T
+  bool sheets = false;       // the wall layer of sheets, compared by its load, the vortex force (mapped_rvm.hpp)
+  double sheet_walks = 4;    // delta_L in walk lengths sqrt(2 nu dt)
 };
 
 // One ensemble against one digitised KL95 curve: every half-T grid point 1 <= T <= t_last within
@@ -91,7 +93,10 @@ void checkAgainstKl95(const Kl95Case& k) {
   c.dt = 0.04;
   c.window = 1.0;
   c.t_step = 0.25;
-  const CylinderResult r = runImpulsiveCylinder(c);
+  c.wall_sheets = k.sheets;
+  c.sheet_walks = k.sheet_walks;
+  CylinderResult r = runImpulsiveCylinder(c);
+  if (k.sheets) r.cd_mean = r.cd_vortex_mean, r.cd_std = r.cd_vortex_std;
   double sim = 0, ref = 0;
   int n = 0;
   for (std::size_t i = 0; i < r.T.size(); ++i) {
@@ -159,6 +164,28 @@ TEST(VortexValidation, ImpulsiveCylinderRe1000AgainstKL95) {
 // 35% pointwise, 20% in the mean, 1.0 in T for the maximum. About 2070 s at a load of 30.
 TEST(VortexValidation, ImpulsiveCylinderRe3000AgainstKL95) {
   checkAgainstKl95({3000, "KL95_Re3000_Cd_vs_T_cuIBM.txt", 2, 6.6, 6, 0.35, 0.20, 1.0});
+}
+
+// Re 550 with the wall layer of vortex sheets (mapped_rvm.hpp), compared by its load, the vortex force
+// (the impulse rate exceeds it by the Lamb sum of the Prandtl layer: +21% in the mean at 4 walk lengths),
+// against the checks: every half-T point 1 <= T <= 6 within 10%, the mean within 10%, the drag
+// maximum's T within 0.3. 256 panels, dt 0.04 R/U, delta_L = 2 sqrt(2 nu dt) = 0.034 R from the layer's
+// thickness study at 256 panels (solver/section/README.md, "Sheet wall layer in open water"; seeds 1-2
+// unless stated): 4 walk lengths (the station's rule) +13.1% in the mean, worst +20.8%; 2: +2.4%, worst
+// +5.0%, maximum at T 2.81; 1 (seed 1): 0.0%, worst 4.2%, T 3.16: converged from 2 down. Measured here
+// (seed 1): worst +4.6% (T 2.5), mean +1.9%, maximum at T 2.83 (-0.17; seed 2: +6.1%, +2.9%, -0.22).
+// Cost: 47 CPU s (one seed to T 6.6, 32k blobs at the end; 137 s wall on the loaded shared machine).
+TEST(VortexValidation, ImpulsiveCylinderRe550WithWallSheetsAgainstKL95) {
+  checkAgainstKl95({550, "KL95_Re550_Cd_vs_T_cuIBM.txt", 1, 6.6, 6, 0.10, 0.10, 0.3, true, 2});
+}
+
+// Re 1000 with sheets (as Re 550; delta_L = 2 sqrt(2 nu dt) = 0.025 R), seeds 1-2 to T 4.6: every half-T
+// point 1 <= T <= 4 within the 10%, the mean within 10%, the maximum's T within 0.3 (the data,
+// basilisk's KL95 copy, go to T 5; 4-6 not run). Measured (bench runs of the same seeds): -7.9, -3.1, -2.6,
+// -3.1, -4.6, -2.5, +0.7% at T 1, 1.5, ..., 4, mean -2.9%, maximum at T 2.89 against 3.00 (-0.11); single
+// seeds reach -10.2% (seed 1, T 1) and -9.1% (seed 2, T 2.5). Cost: about 200 CPU s.
+TEST(VortexValidation, ImpulsiveCylinderRe1000WithWallSheetsAgainstKL95) {
+  checkAgainstKl95({1000, "KL95_Re1000_Cd_vs_T_basilisk.txt", 2, 4.6, 4, 0.10, 0.10, 0.3, true, 2});
 }
 
 // A flat plate oscillating normal to itself (a bilge keel alone) over KC 1-20 at beta = 2e4: the
