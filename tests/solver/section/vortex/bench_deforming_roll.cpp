@@ -2,7 +2,7 @@
 // (deforming_roll.hpp), inviscid and viscous: the forward-speed load's potential limit.
 //   bench_deforming_roll VARIANT GROWTH [NU] [CYCLES] [PANELS] [AMPLITUDE] [SEED]
 // VARIANT: inviscid | quadratic (inviscid with -rho |u|^2 / 2) | sheets | sheets-before | sheets-remap |
-// sheets-vdef | blobs; GROWTH 1/s (beam and
+// sheets-vdef | blobs, the sheets' variants with a trailing -thick: a layer 1 m thick; GROWTH 1/s (beam and
 // draft (1 + GROWTH (t - t_end)) times the midship's: > 0 a bow entering, < 0 a stern leaving).
 #include <Eigen/Core>
 #include <cstdio>
@@ -33,13 +33,19 @@ int main(int argc, char** argv) {
   if (variant == "quadratic") s.quadratic_pressure = true;
   // sheets-before: the deforming-wall terms off (sheets kept at their arclength, no V_def in their
   // force); sheets-remap / sheets-vdef: one of them on.
-  bool remap = true, vdef = true;
+  bool remap = true, vdef = true, thick = false;
   std::string layer = variant;
-  if (variant == "sheets-before") remap = vdef = false, layer = "sheets";
-  if (variant == "sheets-remap") vdef = false, layer = "sheets";
-  if (variant == "sheets-vdef") remap = false, layer = "sheets";
+  // A trailing "-thick": a layer 1 m thick (no release but at corners: all the wall vorticity in sheets).
+  if (layer.size() > 6 && layer.substr(layer.size() - 6) == "-thick") thick = true, layer = layer.substr(0, layer.size() - 6);
+  const std::string base = layer;
+  if (base == "sheets-before") remap = vdef = false, layer = "sheets";
+  if (base == "sheets-remap") vdef = false, layer = "sheets";
+  if (base == "sheets-vdef") remap = false, layer = "sheets";
   if (layer == "sheets" || layer == "blobs") s.viscous = true, s.wall_layer = layer;
-  const auto r = test::deformingRoll(c, s, [&](vortex::StationVortices& v) { v.setDeformingWall(remap, vdef); });
+  const auto r = test::deformingRoll(c, s, [&](vortex::StationVortices& v) {
+    if (thick) v.setWallLayer(vortex::WallLayer::Sheets, 1.0, M_PI / 3, vortex::StationVortices::kDefaultSheetSplit);
+    v.setDeformingWall(remap, vdef);
+  });
   std::printf("%s growth %+.4f 1/s nu %.3g cycles %d panels %d amp %.3f: B44 %.5f N m s/m, viscous part %.5f "
               "(vortex force %.5f, viscous term %.5f, slip %.5f; frame diagnostic %.5f); potential speed terms %.5f (quadratic %.5f)\n",
               variant.c_str(), c.growth, nu, c.cycles, c.panels, c.amplitude, r.b44, r.b44_viscous, r.b44_parts[0], r.b44_parts[1],
