@@ -45,3 +45,8 @@ ssfsrvm_add_gtest(test_solver_section_vortex_speed
   SOURCES test_station_vortices_speed.cpp
   LIBS ssfsrvm_solver)
 target_include_directories(test_solver_section_vortex_speed PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+
+# A ship run with the potential flow's forward-speed terms in the inviscid planes' loads (not a test;
+# `--target bench_ship_speed_terms`).
+add_executable(bench_ship_speed_terms EXCLUDE_FROM_ALL bench_ship_speed_terms.cpp)
+target_link_libraries(bench_ship_speed_terms PRIVATE ssfsrvm_solver ssfsrvm_warnings)
