@@ -183,7 +183,7 @@ TEST(VortexValidation, ImpulsiveCylinderRe550WithWallSheetsAgainstKL95) {
 // point 1 <= T <= 4 within the 10%, the mean within 10%, the maximum's T within 0.3 (the data,
 // basilisk's KL95 copy, go to T 5; 4-6 not run). Measured (bench runs of the same seeds): -7.9, -3.1, -2.6,
 // -3.1, -4.6, -2.5, +0.7% at T 1, 1.5, ..., 4, mean -2.9%, maximum at T 2.89 against 3.00 (-0.11); single
-// seeds reach -10.2% (seed 1, T 1) and -9.1% (seed 2, T 2.5). Cost: about 200 CPU s.
+// seeds reach -10.2% (seed 1, T 1) and -9.1% (seed 2, T 2.5). Cost: 48 CPU s (733 s wall on the loaded machine).
 TEST(VortexValidation, ImpulsiveCylinderRe1000WithWallSheetsAgainstKL95) {
   checkAgainstKl95({1000, "KL95_Re1000_Cd_vs_T_basilisk.txt", 2, 4.6, 4, 0.10, 0.10, 0.3, true, 2});
 }
