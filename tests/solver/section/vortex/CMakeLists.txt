@@ -50,3 +50,9 @@ target_include_directories(test_solver_section_vortex_speed PRIVATE ${CMAKE_SOUR
 # `--target bench_ship_speed_terms`).
 add_executable(bench_ship_speed_terms EXCLUDE_FROM_ALL bench_ship_speed_terms.cpp)
 target_link_libraries(bench_ship_speed_terms PRIVATE ssfsrvm_solver ssfsrvm_warnings)
+
+# The viscous station's mean sway force in beam waves with the sheet layer, part by part, and the
+# earth-frame correction of the vortex-force load (issue 7; not a test; `--target bench_wave_drift`).
+add_executable(bench_wave_drift EXCLUDE_FROM_ALL bench_wave_drift.cpp)
+target_link_libraries(bench_wave_drift PRIVATE ssfsrvm_solver ssfsrvm_warnings)
+target_include_directories(bench_wave_drift PRIVATE ${CMAKE_SOURCE_DIR}/tests)
