@@ -112,17 +112,18 @@ TEST(SectionWavesValidation, ConvergenceOfTheTank) {
 
 namespace {
 
-// The viscous NTNU section free in the waves of record 3061_2 (T 1.158 s, H 0.024 m), seeds 1 and 2, with
-// the given wall layer and resolution; prints each DOF's seeds, mean and interval against the record and
-// returns the means' errors (sway, heave, roll) as fractions of the measured amplitudes.
-struct Ntnu3061 {
+// The viscous NTNU section free in the waves of one record, seeds 1 and 2, with the given wall layer and
+// resolution; prints each DOF's seeds, mean and interval against the record and returns the means' errors
+// (sway, heave, roll) as fractions of the measured amplitudes.
+struct NtnuEnsembleError {
   std::array<double, 3> error{};
 };
-Ntnu3061 viscousEnsembleAt3061(const std::filesystem::path& file, const std::string& wall_layer, int panels, int steps) {
+NtnuEnsembleError viscousEnsemble(const NtnuRun& run, const std::filesystem::path& file, const std::string& wall_layer,
+                                  int panels, int steps) {
   FlumeRecordSpec fs;
-  fs.period = 1.158;
+  fs.period = run.period;
   const FlumeResponse m = analyseFlumeRecord(analysis::readTable(file), fs);
-  SectionWaveSpec s = waves::test::ntnuSpec(1.158, 0.024);
+  SectionWaveSpec s = waves::test::ntnuSpec(run.period, run.height);
   s.window_from = m.window[0] - m.arrival;
   s.window_to = m.window[1] - m.arrival;
   s.viscous = true;
@@ -134,7 +135,7 @@ Ntnu3061 viscousEnsembleAt3061(const std::filesystem::path& file, const std::str
   const analysis::Interval* sim[3] = {&e.sway, &e.heave, &e.roll};
   const analysis::Harmonic* mea[3] = {&m.sway, &m.heave, &m.roll};
   for (const auto& r : e.runs) EXPECT_EQ(r.roll.periods, m.roll.periods);
-  Ntnu3061 out;
+  NtnuEnsembleError out;
   for (int k = 0; k < 3; ++k) {
     auto seed = [&](std::size_t i) {
       const analysis::Harmonic* h[3] = {&e.runs[i].sway, &e.runs[i].heave, &e.runs[i].roll};
@@ -142,9 +143,9 @@ Ntnu3061 viscousEnsembleAt3061(const std::filesystem::path& file, const std::str
     };
     const double a = mea[k]->amplitude();
     out.error[static_cast<std::size_t>(k)] = sim[k]->mean / a - 1;
-    fmt::print("3061_2 viscous, {} ({} panels, {} steps): {:5} seeds {:.5g}, {:.5g}; mean {:.5g} [{:.5g}, {:.5g}], "
+    fmt::print("{} viscous, {} ({} panels, {} steps): {:5} seeds {:.5g}, {:.5g}; mean {:.5g} [{:.5g}, {:.5g}], "
                "measured {:.5g}: {:+.1f} % [{:+.1f}, {:+.1f}]\n",
-               wall_layer, panels, steps, names[k], seed(0), seed(1), sim[k]->mean, sim[k]->low, sim[k]->high, a,
+               run.file, wall_layer, panels, steps, names[k], seed(0), seed(1), sim[k]->mean, sim[k]->low, sim[k]->high, a,
                100 * out.error[static_cast<std::size_t>(k)], 100 * (sim[k]->low / a - 1), 100 * (sim[k]->high / a - 1));
   }
   return out;
@@ -187,7 +188,7 @@ Ntnu3061 viscousEnsembleAt3061(const std::filesystem::path& file, const std::str
 TEST(SectionWavesValidation, NtnuViscousEnsembleAt3061) {
   Eigen::setNbThreads(1);
   SSFSRVM_REQUIRE_DATA(file, "experiments/lewis_section_2d_beam_waves_NTNU/3PPH/3061_2.csv");
-  const Ntnu3061 r = viscousEnsembleAt3061(file, "blobs", 40, 30);
+  const NtnuEnsembleError r = viscousEnsemble(kRuns[3], file, "blobs", 40, 30);
   // Committed |error| of the means, with a slack that covers what round-off alone moves them: the
   // random walk makes the run chaotic, and builds that differ only in the fast sums' last bits (1ef4ca1's
   // treecode grouping, within its stated tolerance) gave sway +52.5 % and +57.1 %, roll +51.7 % and
@@ -214,7 +215,32 @@ TEST(SectionWavesValidation, NtnuViscousEnsembleAt3061) {
 TEST(SectionWavesValidation, NtnuViscousEnsembleAt3061WithWallSheets) {
   Eigen::setNbThreads(1);
   SSFSRVM_REQUIRE_DATA(file, "experiments/lewis_section_2d_beam_waves_NTNU/3PPH/3061_2.csv");
-  const Ntnu3061 r = viscousEnsembleAt3061(file, "sheets", 80, 60);
+  const NtnuEnsembleError r = viscousEnsemble(kRuns[3], file, "sheets", 80, 60);
   const char* names[3] = {"sway", "heave", "roll"};
   for (std::size_t k = 0; k < 3; ++k) EXPECT_LE(std::abs(r.error[k]), 0.15) << names[k];
+}
+
+// The same ensemble with sheets at the other three periods (issue 7's check at each period given; seeds 1
+// and 2, station defaults, about 45 CPU s a seed). Measured by the CLI (2026-12-14, 1b96af3, `ssfsrvm waves
+// section --period T --record R --viscous --wall-layer sheets --seeds 2 --first-seed S`), mean errors of
+// sway / heave / roll: 3012 seed 1 +0.2 / -1.5 / +5.0 %, seeds 2-3 -1.1 / -0.8 / +2.5 %; 3031 seed 1
+// +1.6 / +13.2 / +0.1 %, seeds 2-3 +1.3 / +13.7 / -1.2 %; 3041 seed 1 +30.6 / +8.1 / +1.6 %, seeds 2-3
+// +31.6 [+11.3, +51.9] / +9.4 / +2.5 %. At 3041 the sway is NOT within 15 % at any seed: the viscous
+// section drifts toward the patch (the window's sway mean -0.052 m, inviscid -0.000, measured +0.003; the
+// harmonic fit's residual 0.0136 m against an amplitude of 0.0059 m), a mean sway force of about 6.6 N/m
+// on the rig's spring with the roll free (roll held: mean -0.005 m), where the wave drift force is at most
+// rho g a^2 / 2 = 0.7 N/m: a fault of the viscous load, not found yet. Its sway is a regression guard.
+// This test at 1b96af3 + the tree of 20:00 (2026-12-14; 287 s wall at load 5-8): 3012 -1.2 / -1.1 / +3.8 %,
+// 3031 +3.1 / +13.9 / -0.3 %, 3041 +30.3 [+26.2, +34.4] / +8.7 / +1.7 %.
+TEST(SectionWavesValidation, NtnuViscousEnsemblesWithWallSheetsAtTheOtherPeriods) {
+  Eigen::setNbThreads(1);
+  const char* names[3] = {"sway", "heave", "roll"};
+  // 3041 sway: the committed seeds 1-2 error with the round-off slack of the 3061 guards (0.05).
+  const double committed[3][3] = {{0.15, 0.15, 0.15}, {0.15, 0.15, 0.15}, {0.303 + 0.05, 0.15, 0.15}};
+  for (int i = 0; i < 3; ++i) {
+    const NtnuRun& run = kRuns[i];
+    SSFSRVM_REQUIRE_DATA(file, fmt::format("experiments/lewis_section_2d_beam_waves_NTNU/3PPH/{}.csv", run.file));
+    const NtnuEnsembleError r = viscousEnsemble(run, file, "sheets", 80, 60);
+    for (std::size_t k = 0; k < 3; ++k) EXPECT_LE(std::abs(r.error[k]), committed[i][k]) << run.file << " " << names[k];
+  }
 }
