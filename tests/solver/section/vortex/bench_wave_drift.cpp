@@ -8,8 +8,10 @@
 // velocities relative to the body, plus the wall's rho int |V_b|^2 / 2 n_k ds): blobs -frame, sheets
 // -rho sum Gamma (e_z x V_b) . grad X_k, wall. With FIX=1 the correction is in the load that moves the body
 // (a prototype of the fix; the sheets' correction is taken after their move, a step's lag).
+// Or: semicircle [period_s heave_m roll_rad periods panels steps_per_period seed] (see semicircle()).
 // Args: period_s record.csv seed hold(none|sway|heave|roll, a list) [csv|-] [panels] [steps_per_period]
-// Environment: FIX=1 (the correction in the motion), HEIGHT (m, default 0.024).
+// Environment: FIX=1 (the correction in the motion), FIXSLIP=1 (with FIX: also the wall's rho int s V_b . t n_k ds,
+// s the slip left after the sheets' move, not after their creation as the load's: a rough figure), HEIGHT (m, default 0.024).
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +23,7 @@
 
 #include "solver/analysis/harmonic.hpp"
 #include "solver/analysis/csv.hpp"
+#include "solver/section/shapes2d.hpp"
 #include "solver/section/station_model.hpp"
 #include "solver/section/vortex/station_vortices.hpp"
 #include "solver/section/vortex/wall_sheets.hpp"
@@ -33,17 +36,22 @@ using namespace ssfsrvm::section;
 namespace {
 const cplx I(0, 1);
 
-// The earth-frame correction of the vortex-force load (see the header): [blobs, sheets, wall].
-std::array<Vec3d, 3> earthCorrection(const SectionFlow& flow, const vortex::StationVortices& v, const Vec3d& vel, double rho,
-                                     double band_depth, double corner_angle) {
-  std::array<Vec3d, 3> c{Vec3d::Zero(), Vec3d::Zero(), Vec3d::Zero()};
+// The earth-frame correction of the vortex-force load (see the header): [blobs, sheets, wall |V_b|^2, wall
+// slip x V_b], and [4] the sheets' own (body-frame) vortex force, on the state after step() (the sheets moved).
+std::array<Vec3d, 5> earthCorrection(const SectionFlow& flow, const vortex::StationVortices& v, const Eigen::VectorXd& phi, const Vec3d& vel,
+                                     double rho, double band_depth, double corner_angle) {
+  std::array<Vec3d, 5> c;
+  for (auto& x : c) x = Vec3d::Zero();
   c[0] = -v.vortexLoadFrame();
   const Domain& d = flow.domain();
   const cplx ref = flow.spec().ref;
   auto rigid = [&](cplx p) { return cplx(vel(0), vel(1)) + I * vel(2) * (p - ref); };  // u + i v
   const auto& sh = v.sheets();
+  const vortex::WallChain chain = vortex::WallChain::of(d, band_depth, corner_angle);
+  auto U = v.slip(flow, flow.solveBoundary(phi, vel), vel);
+  std::vector<double> su, sv;
   if (sh.size() > 0) {
-    const vortex::WallChain chain = vortex::WallChain::of(d, band_depth, corner_angle);
+    sh.velocities(chain, U, su, sv);
     for (std::size_t j = 0; j < sh.size(); ++j) {
       const std::size_t k = chain.panelAt(sh.arcs()[j]);
       const cplx t = chain.tangent[k], N = chain.normal(k);
@@ -57,21 +65,95 @@ std::array<Vec3d, 3> earthCorrection(const SectionFlow& flow, const vortex::Stat
         const double dxds = (fm[d.body[k + 1]].real() - fm[d.body[k]].real()) / chain.length(k);
         const cplx grad = dxds * t + nk[m] * N;
         c[1](m) -= rho * gamma * (I * vb * std::conj(grad)).real();
+        c[4](m) -= rho * gamma * (I * (su[j] * t + sv[j] * N) * std::conj(grad)).real();
       }
     }
   }
+  const auto defect = sh.wallDefect(chain);
   for (std::size_t k = 0; k + 1 < d.body.size(); ++k) {
     const cplx a = d.z[d.body[k]], b = d.z[d.body[k + 1]], m = 0.5 * (a + b), r = m - ref;
     const cplx nds = -I * (b - a);
     const double q = 0.5 * rho * std::norm(rigid(m));
     c[2](0) += q * nds.real(), c[2](1) += q * nds.imag(), c[2](2) += q * (r.real() * nds.imag() - r.imag() * nds.real());
+    const double slip = U[k] - (defect.size() == U.size() ? defect[k] : 0.0);
+    const double qs = rho * slip * (rigid(m) * std::conj((b - a) / std::abs(b - a))).real();  // rho s V_b . t
+    c[3](0) += qs * nds.real(), c[3](1) += qs * nds.imag(), c[3](2) += qs * (r.real() * nds.imag() - r.imag() * nds.real());
   }
   return c;
 }
 }  // namespace
 
+// A semicircle (radius 0.2 m, centre on the calm surface) in calm water, sway held, heaving z = a sin(w t)
+// and rolling about its centre theta = b sin(w t) (roll rate in phase with the heave velocity). The roll of
+// a circle about its centre moves no fluid and the heave flow is symmetric, so the attached flow's mean
+// sway force is zero; the body-frame vortex-force load carries the cross term of the roll's wall velocity
+// with the heave's slip, -rho int (U V_t) n_y ds (U the outer slip, V_t = Omega R), which has a mean.
+// Prints the window mean (the last `periods` / 2 periods) of the station's sway load and of the earth-frame one.
+int semicircle(double period, double a, double b, int periods, int panels, int per, unsigned long seed) {
+  const Contour body = circleSection(0.2, 0.0);
+  waves::SectionWaveSpec s = waves::test::ntnuSpec(period, 0.024);
+  s.centre_of_gravity = cplx(0, 0);
+  s.body_panels = panels, s.steps_per_period = per;
+  waves::SectionWaveResult r;
+  waves::WaveTank tank = waves::waveTank(body, s, r);
+  tank.flow.patch->amplitude = 0;
+  const double dt = tank.dt, w = 2 * std::numbers::pi / period, corner = vortex::StationVortices::kDefaultSheetCornerDeg * std::numbers::pi / 180;
+  std::shared_ptr<vortex::StationVortices> vort;
+  {
+    const SectionFlow probe(&body, tank.flow);
+    const Domain& d = probe.domain();
+    double len = 0;
+    for (std::size_t k = 0; k + 1 < d.body.size(); ++k) len += std::abs(d.z[d.body[k + 1]] - d.z[d.body[k]]);
+    vort = std::make_shared<vortex::StationVortices>(s.nu, std::max(len / static_cast<double>(d.body.size() - 1), std::sqrt(2 * s.nu * dt)), s.rho, seed);
+    vort->setCentre(vortex::wettedCentroid(body));
+    vort->setMerging(6, 1, 5);
+    vort->setFieldTolerance(1e-6);
+    vort->setWallLayer(vortex::WallLayer::Sheets, vortex::StationVortices::kDefaultSheetThicknessWalks * std::sqrt(2 * s.nu * dt), corner,
+                       vortex::StationVortices::kDefaultSheetSplit);
+  }
+  const SectionFlow flow(&body, tank.flow, vort);
+  Eigen::VectorXd eta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(flow.surfaceSize())), phi = eta;
+  auto motion = [&](double t) {
+    Kinematics k;
+    k.x = Vec3d(0, a * std::sin(w * t), b * std::sin(w * t));
+    k.v = Vec3d(0, a * w * std::cos(w * t), b * w * std::cos(w * t));
+    return k;
+  };
+  const int steps = periods * per;
+  Vec3d body_mean = Vec3d::Zero(), earth_mean = Vec3d::Zero(), parts[5] = {Vec3d::Zero(), Vec3d::Zero(), Vec3d::Zero(), Vec3d::Zero(), Vec3d::Zero()};
+  int nw = 0;
+  double vfm = 0;
+  for (int n = 0; n < steps; ++n) {
+    const double t = n * dt;
+    StepMotion m;
+    m.start = motion(t), m.end = motion(t + dt), m.dt = dt;
+    stepSurfaceRk4(flow, t, dt, eta, phi, [&](double f) { return Vec3d(m.at(f).v); });
+    vort->step(flow, phi, m.end.v, &body, dt);
+    if (tank.flow.smooth_every > 0 && (n + 1) % tank.flow.smooth_every == 0) flow.smooth(eta, phi);
+    if (n >= steps / 2 && vort->hasVortexLoad()) {
+      const Vec3d station = flow.surfaceRest(t + dt, eta, phi) + vort->vortexLoad();
+      const auto c = earthCorrection(flow, *vort, phi, m.end.v, s.rho, 3.0 * vort->core(), corner);
+      vfm += vort->vortexLoadForce()(0);
+      body_mean += station, earth_mean += station + c[0] + c[1] + c[2] + c[3];
+      for (int i = 0; i < 5; ++i) parts[i] += c[i];
+      ++nw;
+    }
+  }
+  fmt::print("semicircle R 0.2 m, T {} s, heave {} m, roll {} rad in phase, {} periods (last {} averaged), {} panels, {} steps/T, seed {}\n",
+             period, a, b, periods, periods - periods / 2, panels, per, seed);
+  fmt::print("  mean sway: station (body frame) {:+.4g} N/m, earth frame {:+.4g} N/m (corrections: blobs {:+.4g}, sheets {:+.4g}, wall {:+.4g}, wall slip {:+.4g}); "
+             "the sheets' own vortex force {:+.4g}; the vortex force {:+.4g}; scale rho Omega R V R / 2 = {:.4g} N/m\n",
+             body_mean(0) / nw, earth_mean(0) / nw, parts[0](0) / nw, parts[1](0) / nw, parts[2](0) / nw, parts[3](0) / nw, parts[4](0) / nw, vfm / nw,
+             s.rho * b * w * 0.2 * a * w * 0.2 / 2);
+  return 0;
+}
+
 int main(int argc, char** argv) {
   Eigen::setNbThreads(1);
+  if (argc > 1 && std::string(argv[1]) == "semicircle")
+    return semicircle(argc > 2 ? std::atof(argv[2]) : 1.21, argc > 3 ? std::atof(argv[3]) : 0.01, argc > 4 ? std::atof(argv[4]) : 0.1,
+                      argc > 5 ? std::atoi(argv[5]) : 4, argc > 6 ? std::atoi(argv[6]) : 80, argc > 7 ? std::atoi(argv[7]) : 60,
+                      argc > 8 ? std::strtoul(argv[8], nullptr, 10) : 1);
   if (argc < 3) {
     fmt::print(stderr, "usage: bench_wave_drift period_s record.csv [seed] [hold] [csv|-] [panels] [steps_per_period]\n");
     return 2;
@@ -134,10 +216,11 @@ int main(int argc, char** argv) {
   Mat3d M = Mat3d::Zero();
   M.diagonal() << s.body.mass, s.body.mass, s.body.inertia;
   const Vec3d weight(0, -s.body.mass * s.g, 0);
-  constexpr int kParts = 9;
+  constexpr int kParts = 11;
   const char* names[kParts] = {"surfaceRest",         "vortex force (all)",     "  of it blobs' frame part", "viscous",
                                "slip",                "earth corr.: blobs",     "earth corr.: sheets",      "earth corr.: wall",
-                               "total (as the station)"};
+                               "total (as the station)", "earth corr.: wall slip", "sheets' v. force (moved)"};
+  const bool fix_slip = std::getenv("FIXSLIP") && std::atoi(std::getenv("FIXSLIP")) != 0;
   std::array<Vec3d, kParts> p;
   Vec3d vel_step = Vec3d::Zero();
   auto acc = [&](const Vec3d& rest, const Kinematics& k) {
@@ -150,11 +233,12 @@ int main(int argc, char** argv) {
     if (!vort->hasVortexLoad()) return Vec3d(rest + flow.evaluate(t, eta, phi, k.v).rest);
     p[0] = flow.surfaceRest(t, eta, phi);
     p[1] = vort->vortexLoadForce(), p[2] = vort->vortexLoadFrame(), p[3] = vort->vortexLoadViscous(), p[4] = vort->vortexLoadSlip();
-    const auto c = earthCorrection(flow, *vort, vel_step, s.rho, band * vort->core(), corner);
-    p[5] = c[0], p[6] = c[1], p[7] = c[2];
+    const auto c = earthCorrection(flow, *vort, phi, vel_step, s.rho, band * vort->core(), corner);
+    p[5] = c[0], p[6] = c[1], p[7] = c[2], p[9] = c[3], p[10] = c[4];
     p[8] = p[0] + vort->vortexLoad();
     rest += p[8];
     if (fix) rest += c[0] + c[1] + c[2];
+    if (fix && fix_slip) rest += c[3];
     return rest;
   };
   FILE* out = csv ? std::fopen(csv, "w") : nullptr;
@@ -201,8 +285,8 @@ int main(int argc, char** argv) {
     }
   }
   if (out) std::fclose(out);
-  fmt::print("T {} s, H {} m, {} panels, {} steps/T, seed {}, sheets, hold {}, fix {}: window {:.2f}-{:.2f} s ({:.1f} periods), core {:.4g} m\n",
-             period, height, panels, per, seed, hold, fix ? "on" : "off", r.window[0], r.window[1], (r.window[1] - r.window[0]) / period,
+  fmt::print("T {} s, H {} m, {} panels, {} steps/T, seed {}, sheets, hold {}, fix {}{}: window {:.2f}-{:.2f} s ({:.1f} periods), core {:.4g} m\n",
+             period, height, panels, per, seed, hold, fix ? "on" : "off", fix && fix_slip ? " (with the wall slip term)" : "", r.window[0], r.window[1], (r.window[1] - r.window[0]) / period,
              vort->core());
   const double w = 2 * std::numbers::pi / period;
   for (int j = 0; j < 3; ++j) {
