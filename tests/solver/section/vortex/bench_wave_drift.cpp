@@ -37,10 +37,12 @@ namespace {
 const cplx I(0, 1);
 
 // The earth-frame correction of the vortex-force load (see the header): [blobs, sheets, wall |V_b|^2, wall
-// slip x V_b], and [4] the sheets' own (body-frame) vortex force, on the state after step() (the sheets moved).
-std::array<Vec3d, 5> earthCorrection(const SectionFlow& flow, const vortex::StationVortices& v, const Eigen::VectorXd& phi, const Vec3d& vel,
+// slip x V_b], [4] the sheets' own (body-frame) vortex force, on the state after step() (the sheets moved), and
+// [5] the outer flow's quadratic pressure on the mean wall rho int |u_out|^2 / 2 n_k ds (u_out = V_b + U t, U the
+// outer slip without the sheets): the attached layer's earth-frame load, the inviscid body_quadratic's term.
+std::array<Vec3d, 6> earthCorrection(const SectionFlow& flow, const vortex::StationVortices& v, const Eigen::VectorXd& phi, const Vec3d& vel,
                                      double rho, double band_depth, double corner_angle) {
-  std::array<Vec3d, 5> c;
+  std::array<Vec3d, 6> c;
   for (auto& x : c) x = Vec3d::Zero();
   c[0] = -v.vortexLoadFrame();
   const Domain& d = flow.domain();
@@ -78,6 +80,8 @@ std::array<Vec3d, 5> earthCorrection(const SectionFlow& flow, const vortex::Stat
     const double slip = U[k] - (defect.size() == U.size() ? defect[k] : 0.0);
     const double qs = rho * slip * (rigid(m) * std::conj((b - a) / std::abs(b - a))).real();  // rho s V_b . t
     c[3](0) += qs * nds.real(), c[3](1) += qs * nds.imag(), c[3](2) += qs * (r.real() * nds.imag() - r.imag() * nds.real());
+    const double qo = 0.5 * rho * std::norm(rigid(m) + U[k] * (b - a) / std::abs(b - a));
+    c[5](0) += qo * nds.real(), c[5](1) += qo * nds.imag(), c[5](2) += qo * (r.real() * nds.imag() - r.imag() * nds.real());
   }
   return c;
 }
@@ -216,10 +220,11 @@ int main(int argc, char** argv) {
   Mat3d M = Mat3d::Zero();
   M.diagonal() << s.body.mass, s.body.mass, s.body.inertia;
   const Vec3d weight(0, -s.body.mass * s.g, 0);
-  constexpr int kParts = 11;
+  constexpr int kParts = 12;
   const char* names[kParts] = {"surfaceRest",         "vortex force (all)",     "  of it blobs' frame part", "viscous",
                                "slip",                "earth corr.: blobs",     "earth corr.: sheets",      "earth corr.: wall",
-                               "total (as the station)", "earth corr.: wall slip", "sheets' v. force (moved)"};
+                               "total (as the station)", "earth corr.: wall slip", "sheets' v. force (moved)",
+                               "outer quadratic pressure"};
   const bool fix_slip = std::getenv("FIXSLIP") && std::atoi(std::getenv("FIXSLIP")) != 0;
   std::array<Vec3d, kParts> p;
   Vec3d vel_step = Vec3d::Zero();
@@ -234,7 +239,7 @@ int main(int argc, char** argv) {
     p[0] = flow.surfaceRest(t, eta, phi);
     p[1] = vort->vortexLoadForce(), p[2] = vort->vortexLoadFrame(), p[3] = vort->vortexLoadViscous(), p[4] = vort->vortexLoadSlip();
     const auto c = earthCorrection(flow, *vort, phi, vel_step, s.rho, band * vort->core(), corner);
-    p[5] = c[0], p[6] = c[1], p[7] = c[2], p[9] = c[3], p[10] = c[4];
+    p[5] = c[0], p[6] = c[1], p[7] = c[2], p[9] = c[3], p[10] = c[4], p[11] = c[5];
     p[8] = p[0] + vort->vortexLoad();
     rest += p[8];
     if (fix) rest += c[0] + c[1] + c[2];
