@@ -511,6 +511,9 @@ private:
         // The fixed block's band reaches two near spacings beyond the widest waterline.
         if (case_.speed > 0) st.flow.domain.fs_fixed_from = 0.5 * beam + 2 * st.flow.domain.fs_dx_near;
         st.flow.known_map = !(case_.speed > 0);
+        // At speed a changed section's band is also solved by GMRES preconditioned with an earlier section
+        // of the plane (cauchy_solver.hpp, the reference path; bench/README.md: 1.0-1.06x at 80 panels, 1.2x at 400).
+        st.flow.reference_solve = case_.speed > 0;
       }
       st.flow.beach = {2 * lam, 2 * std::numbers::pi / t0};
       st.viscous = case_.viscous;

@@ -465,6 +465,13 @@ public:
     for (cplx z : prev_z_) zs.push_back(z.real()), zs.push_back(z.imag());
     w.doubles(zs);
     w.doubles(prev_vn_);
+    // The section whose factorisation preconditions the flow's solves (FlowSpec::reference_solve; none
+    // when the flow is its own reference): a restore rebuilds it, the same bits. Only with the option, so
+    // that checkpoints without it keep their layout.
+    if (spec_.flow.reference_solve) {
+      const Contour* ref = flow_->referenceSection();
+      saveOptional(w, ref ? std::optional<Contour>(*ref) : std::nullopt);
+    }
   }
 
   void restore(CheckpointReader& r) override {
@@ -502,8 +509,10 @@ public:
     if (zs.size() != 2 * prev_vn_.size()) r.fail("previous body nodes and normal velocities of different lengths");
     prev_z_.clear();
     for (std::size_t k = 0; k + 1 < zs.size(); k += 2) prev_z_.emplace_back(zs[k], zs[k + 1]);
-    // The flow is a function of the body and the spec: rebuilt, it is the same to the last bit.
-    rebuild(body_ ? &*body_ : nullptr);
+    const std::optional<Contour> ref = spec_.flow.reference_solve ? restoreOptional(r) : std::nullopt;
+    // The flow is a function of the body, the spec and its reference: rebuilt, it is the same to the last bit.
+    flow_ = std::make_unique<SectionFlow>(body_ ? &*body_ : nullptr, spec_.flow, field_,
+                                          ref ? SectionFlow::restoreReference(*ref, spec_.flow) : nullptr);
     if (static_cast<std::size_t>(eta_.size()) != flow_->surfaceSize() || phi_.size() != eta_.size())
       r.fail(fmt::format("a free surface of {} nodes where the rebuilt station has {}", eta_.size(), flow_->surfaceSize()));
     flow_->setBodyStreamFunction(std::move(psi));
@@ -511,7 +520,10 @@ public:
   }
 
 private:
-  void rebuild(const Contour* body) { flow_ = std::make_unique<SectionFlow>(body, spec_.flow, field_); }
+  // The plane's previous flow passes its reference on (FlowSpec::reference_solve; nullptr when off).
+  void rebuild(const Contour* body) {
+    flow_ = std::make_unique<SectionFlow>(body, spec_.flow, field_, flow_ ? flow_->reference() : nullptr);
+  }
 
   StationSpec spec_;
   std::shared_ptr<vortex::StationVortices> vortices_;  // viscous mode, from the first section with a body

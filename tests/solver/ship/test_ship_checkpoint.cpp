@@ -258,6 +258,38 @@ TEST(ShipCheckpoint, FlowStationsAtForwardSpeedResumeBitForBitAcrossPlaneBirths)
   EXPECT_FALSE(born.empty()) << "no plane was born after the restore: the test does not cover births";
 }
 
+TEST(ShipCheckpoint, FlowStationsWithTheReferenceSolveResumeBitForBitAcrossPlaneBirths) {
+  // The same with the fixed block and the reference path (numerics.boundary_reuse at speed): the checkpoint
+  // carries each plane's reference section, and the restored planes precondition with the same factorisation.
+  const double dt = 0.01;
+  section::StationSpec st = flowSpec(dt);
+  st.flow.domain.fs_fixed_from = 0.5 * 0.37 + 2 * st.flow.domain.fs_dx_near;
+  st.flow.reference_solve = true;
+  const StationFactory factory = [st](long id) {
+    section::StationSpec s = st;
+    s.seed = 7 + static_cast<std::uint64_t>(id);
+    return section::makeFlowStation(s);
+  };
+  std::vector<long> born;
+  expectBitwiseResume(defaultModel(), spec(3.0, 8, dt), factory, 10, 24, nullptr, &born);
+  EXPECT_FALSE(born.empty()) << "no plane was born after the restore: the test does not cover births";
+  // The path is taken: without it (the fixed block alone) the loads differ, at round-off.
+  section::StationSpec block_only = st;
+  block_only.flow.reference_solve = false;
+  auto loadsAt24 = [&](const section::StationSpec& base) {
+    ShipDriver d(defaultModel(), spec(3.0, 8, dt), [base](long id) {
+      section::StationSpec s = base;
+      s.seed = 7 + static_cast<std::uint64_t>(id);
+      return section::makeFlowStation(s);
+    });
+    while (d.steps() < 24) d.step();
+    return Eigen::Vector4d(d.fluidLoads());
+  };
+  const Eigen::Vector4d with = loadsAt24(st), without = loadsAt24(block_only);
+  EXPECT_NE(with, without) << "the reference path was not used";
+  EXPECT_LE((with - without).cwiseAbs().maxCoeff(), 1e-9 * without.cwiseAbs().maxCoeff());
+}
+
 TEST(ShipCheckpoint, QuasiStaticStationsAtForwardSpeedResumeBitForBit) {
   std::vector<long> born;
   expectBitwiseResume(defaultModel(), spec(3.0, 8, 0.02), quasiStaticFactory(), 5, 16, nullptr, &born);
