@@ -142,7 +142,8 @@ void declareShipCase(ParamTable& t, ShipCase& c) {
   t.add("numerics.boundary_reuse", &c.boundary_reuse,
         "Flow stations: at zero speed each boundary solve as one product with the known-value map; at forward speed "
         "walls, bottom and far surface on fixed nodes, their block factorised once for all planes (bench/README.md, "
-        "the fixed block). Off: a dense LU per section, the layout every validation figure was measured with");
+        "the fixed block), and a changed section's band solved by GMRES preconditioned with an earlier section of the "
+        "plane (the reference path). Off: a dense LU per section, the layout every validation figure was measured with");
   t.add("numerics.added_mass", &c.added_mass, "Quasi-static stations: include the infinite-frequency added mass");
   t.add("numerics.body_panels", &c.body_panels, "Panels on the wetted body of each station").range(8, 4000);
   t.add("numerics.threads", &c.threads, "Threads over stations; 0: OpenMP's default").range(0, 1024);
