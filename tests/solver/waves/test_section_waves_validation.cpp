@@ -229,7 +229,9 @@ TEST(SectionWavesValidation, NtnuViscousEnsembleAt3061WithWallSheets) {
 // section drifts toward the patch (the window's sway mean -0.052 m, inviscid -0.000, measured +0.003; the
 // harmonic fit's residual 0.0136 m against an amplitude of 0.0059 m), a mean sway force of about 6.6 N/m
 // on the rig's spring with the roll free (roll held: mean -0.005 m), where the wave drift force is at most
-// rho g a^2 / 2 = 0.7 N/m: a fault of the viscous load, not found yet. Its sway is a regression guard.
+// rho g a^2 / 2 = 0.7 N/m: a fault of the viscous load (its body-relative velocities in an earth-fixed
+// domain; solver/section/README.md, "The vortex-force load in the earth frame": diagnosed, not fixed). Its
+// sway is a regression guard.
 // This test at 1b96af3 + the tree of 20:00 (2026-12-14; 287 s wall at load 5-8): 3012 -1.2 / -1.1 / +3.8 %,
 // 3031 +3.1 / +13.9 / -0.3 %, 3041 +30.3 [+26.2, +34.4] / +8.7 / +1.7 %.
 TEST(SectionWavesValidation, NtnuViscousEnsemblesWithWallSheetsAtTheOtherPeriods) {
