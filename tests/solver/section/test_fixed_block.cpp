@@ -10,34 +10,14 @@
 #include "solver/section/cauchy_solver.hpp"
 #include "solver/section/loads.hpp"
 #include "solver/section/section_flow.hpp"
+#include "support/fixed_lattice.hpp"
 
 using namespace ssfsrvm::section;
 
 namespace {
 
-DomainSpec latticeSpec(int panels = 60) {
-  DomainSpec s;
-  s.depth = 0.78;
-  s.half_length = 3;
-  s.body_panels = panels;
-  s.fs_dx = 0.078;
-  s.fs_dx_near = 0.01;
-  s.fs_fixed_from = 0.25;
-  return s;
-}
-
-// Largest |f_a - f_b| over the nodes relative to max |f_b|, for seeded known values.
-double solutionDifference(const CauchySolver& a, const CauchySolver& b, std::uint64_t seed) {
-  const std::size_t n = a.domain().size();
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-1, 1);
-  std::vector<double> phi(n), psi(n);
-  for (std::size_t i = 0; i < n; ++i) phi[i] = u(rng), psi[i] = u(rng);
-  const auto fa = a.solve(phi, psi), fb = b.solve(phi, psi);
-  double diff = 0, scale = 0;
-  for (std::size_t i = 0; i < n; ++i) diff = std::max(diff, std::abs(fa[i] - fb[i])), scale = std::max(scale, std::abs(fb[i]));
-  return diff / scale;
-}
+DomainSpec latticeSpec(int panels = 60) { return test::latticeSpec(panels); }
+using test::solutionDifference;
 
 }  // namespace
 
