@@ -460,7 +460,7 @@ void addSectionCommand(CLI::App& app, Runner& run) {
   cc->add_option("--seeds", cs.seeds, "Ensemble size (seeds first-seed, first-seed + 1, ...)")->capture_default_str();
   cc->add_option("--first-seed", cs.first_seed, "First seed")->capture_default_str();
   cc->add_option("--panels", cs.panels, "Creation panels on the wall (even; 0: default 256)")->capture_default_str();
-  cc->add_option("--dt", cs.dt, "Time step in T (0: default 0.02)")->capture_default_str();
+  cc->add_option("--dt", cs.dt, "Time step in T (0: default 0.04, the validated one)")->capture_default_str();
   cc->add_option("--core", cs.core, "Blob core radius in R (0: the panel length)")->capture_default_str();
   cc->add_option("--window", cs.window, "Width in T of the central difference of the impulse")->capture_default_str();
   cc->add_option("--t-step", cs.t_step, "Output grid step in T")->capture_default_str();

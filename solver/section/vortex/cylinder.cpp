@@ -15,9 +15,10 @@ CylinderResult runImpulsiveCylinder(const CylinderSpec& c) {
   const auto start = std::chrono::steady_clock::now();
   CylinderResult r;
   r.nu = 2.0 / c.re;
-  // Defaults: dt from the diffusion length sqrt(2 nu dt) = 0.6 of the panel length ... see README.
+  // Defaults: the resolution every KL95 figure and test was measured at (solver/section/README.md): 256
+  // panels, dt 0.04 R/U (the walk length sqrt(2 nu dt) 0.7 of a panel at Re 550).
   r.panels = c.panels > 0 ? c.panels : 256;
-  r.dt = c.dt > 0 ? c.dt : 0.02;
+  r.dt = c.dt > 0 ? c.dt : 0.04;
   MappedRvmSpec s;
   s.radius = 1;
   s.panels = r.panels;

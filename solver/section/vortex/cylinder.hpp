@@ -20,7 +20,7 @@ struct CylinderSpec {
   int seeds = 4;
   std::uint64_t first_seed = 1;
   int panels = 0;         // 0: from Re (see cylinder.cpp)
-  double dt = 0;          // in T; 0: from Re
+  double dt = 0;          // in T; 0: 0.04 (cylinder.cpp)
   double core = 0;        // in R; 0: the panel length
   double window = 1.0;    // in T, for dI/dt
   double t_step = 0.25;   // output grid in T
