@@ -74,20 +74,33 @@ Vec3d hydrostaticLoads(const Contour& loop, cplx c, double rho, double g) {
   return f;
 }
 
-Mat3d addedMassMatrix(const CauchySolver& solver, cplx c, double rho) {
+std::array<std::vector<cplx>, 3> modeSolutions(const CauchySolver& solver, cplx c) {
   const Domain& d = solver.domain();
-  const std::size_t n = d.size();
-  std::vector<double> phi(n, 0.0), psi(n, 0.0), val(n, 0.0);
-  Mat3d A;
+  const std::vector<double> zero(d.size(), 0.0);
+  std::array<std::vector<double>, 3> psi;
   for (int k = 0; k < 3; ++k) {
     Vec3d unit = Vec3d::Zero();
     unit(k) = 1;
-    for (int i : d.body) psi[i] = rigidStreamFunction(d.z[i], c, unit);
-    const auto f = solver.solve(phi, psi);
-    for (std::size_t i = 0; i < n; ++i) val[i] = f[i].real();
+    psi[k].assign(d.size(), 0.0);
+    for (int i : d.body) psi[k][i] = rigidStreamFunction(d.z[i], c, unit);
+  }
+  // One call: the reference path iterates the three together; the others solve them one after another.
+  auto f = solver.solve({&zero, &zero, &zero}, {&psi[0], &psi[1], &psi[2]});
+  return {std::move(f[0]), std::move(f[1]), std::move(f[2])};
+}
+
+Mat3d addedMassFromModes(const Domain& d, const std::array<std::vector<cplx>, 3>& modes, cplx c, double rho) {
+  std::vector<double> val(d.size(), 0.0);
+  Mat3d A;
+  for (int k = 0; k < 3; ++k) {
+    for (std::size_t i = 0; i < d.size(); ++i) val[i] = modes[static_cast<std::size_t>(k)][i].real();
     A.col(k) = -rho * bodyIntegral(d, val, c);
   }
   return A;
+}
+
+Mat3d addedMassMatrix(const CauchySolver& solver, cplx c, double rho) {
+  return addedMassFromModes(solver.domain(), modeSolutions(solver, c), c, rho);
 }
 
 }  // namespace ssfsrvm::section

@@ -9,6 +9,8 @@
 // hydrostatic pressure -rho g z and, in the nonlinear mode, -rho |u|^2 / 2.
 // Sign of roll as conventions.hpp: from +y toward +z (port up), counter-clockwise in (y, z).
 #include <Eigen/Dense>
+#include <array>
+#include <vector>
 
 #include "solver/section/cauchy_solver.hpp"
 
@@ -44,7 +46,12 @@ Vec3d chainPressureLoads(const std::vector<cplx>& chain, const std::vector<doubl
 // of a closed section in its present position: the buoyancy force and its moment.
 Vec3d hydrostaticLoads(const Contour& loop, cplx c, double rho, double g);
 
-// The mode problems on a factorised domain: A_jk (3 x 3) about c.
+// The three mode problems on a factorised domain (unit sway, heave, roll about c: psi their rigid stream
+// function on the body, phi = 0 on the surface), solved side by side; f at every node of each.
+std::array<std::vector<cplx>, 3> modeSolutions(const CauchySolver& solver, cplx c);
+// A_jk (3 x 3) about c from those solutions: -rho int phi_k n_j ds over the body.
+Mat3d addedMassFromModes(const Domain& d, const std::array<std::vector<cplx>, 3>& modes, cplx c, double rho);
+// Both: A_jk of the factorised domain.
 Mat3d addedMassMatrix(const CauchySolver& solver, cplx c, double rho);
 
 }  // namespace ssfsrvm::section

@@ -64,23 +64,9 @@ SectionFlow::SectionFlow(const Contour* body, const FlowSpec& spec, std::shared_
   if (spec.known_map) solver_->formKnownMap();
   const Domain& d = domain();
   if (body) {
-    // The mode problems; the added mass from the same solutions (addedMassMatrix solves these three
-    // problems again: the same right-hand sides, so the same bits, three solves fewer).
-    // The three side by side (one call: on the reference path iterated together).
-    std::vector<double> zero(d.size(), 0.0), val(d.size(), 0.0);
-    std::array<std::vector<double>, 3> psi;
-    for (int k = 0; k < 3; ++k) {
-      Vec3d unit = Vec3d::Zero();
-      unit(k) = 1;
-      psi[k].assign(d.size(), 0.0);
-      for (int i : d.body) psi[k][i] = rigidStreamFunction(d.z[i], spec.ref, unit);
-    }
-    auto modes = solver_->solve({&zero, &zero, &zero}, {&psi[0], &psi[1], &psi[2]});
-    for (int k = 0; k < 3; ++k) {
-      mode_[k] = std::move(modes[static_cast<std::size_t>(k)]);
-      for (std::size_t i = 0; i < d.size(); ++i) val[i] = mode_[k][i].real();
-      a_.col(k) = -spec.rho * bodyIntegral(d, val, spec.ref);
-    }
+    // The mode problems, and the added mass from the same solutions.
+    mode_ = modeSolutions(*solver_, spec.ref);
+    a_ = addedMassFromModes(d, mode_, spec.ref, spec.rho);
   }
   slot_.assign(d.size(), -1);
   for (const auto& c : d.fs) {
