@@ -605,14 +605,7 @@ void StationVortices::save(CheckpointWriter& w) const {
   w.boolean(layer_ == WallLayer::Sheets);
   if (layer_ == WallLayer::Sheets) {
     sheets_.save(w), w.f64(sheet_cap_);
-    // The last step's chain (where the sheets are drawn until the next step).
-    std::vector<double> c;
-    for (std::size_t k = 0; k < chain_.node.size(); ++k) c.push_back(chain_.node[k].real()), c.push_back(chain_.node[k].imag());
-    w.doubles(c);
-    std::vector<double> flags;
-    for (bool b : chain_.creates) flags.push_back(b ? 1 : 0);
-    for (bool b : chain_.corner) flags.push_back(b ? 1 : 0);
-    w.doubles(flags);
+    chain_.save(w);  // the last step's chain (where the sheets are drawn until the next step)
   }
 }
 
@@ -641,21 +634,7 @@ void StationVortices::restore(CheckpointReader& r) {
   if (r.boolean() != (layer_ == WallLayer::Sheets)) r.fail("station vortices of another wall layer (blobs / sheets)");
   if (layer_ == WallLayer::Sheets) {
     sheets_.restore(r), sheet_cap_ = r.f64();
-    const auto c = r.doubles(), flags = r.doubles();
-    const std::size_t nodes = c.size() / 2;
-    if (c.size() % 2 != 0 || (nodes > 0 && flags.size() != 2 * nodes - 1)) r.fail("a wall chain of inconsistent sizes");
-    chain_ = WallChain{};
-    for (std::size_t k = 0; k < nodes; ++k) chain_.node.push_back({c[2 * k], c[2 * k + 1]});
-    if (nodes > 0) {
-      chain_.arc.assign(nodes, 0.0);
-      for (std::size_t k = 0; k + 1 < nodes; ++k) {
-        const cplx dz = chain_.node[k + 1] - chain_.node[k];
-        chain_.arc[k + 1] = chain_.arc[k] + std::abs(dz);
-        chain_.tangent.push_back(dz / std::abs(dz));
-        chain_.creates.push_back(flags[k] != 0);
-      }
-      for (std::size_t k = 0; k < nodes; ++k) chain_.corner.push_back(flags[nodes - 1 + k] != 0);
-    }
+    chain_ = WallChain::restore(r);
   }
 }
 

@@ -27,15 +27,30 @@ void forEachCoveredPanel(const WallChain& w, double a, double b, F&& f) {
 }
 }  // namespace
 
-WallChain WallChain::of(const Domain& d, double band_depth, double corner_angle) {
+namespace {
+
+// An open chain along the nodes: arclength and unit tangents (no flags).
+WallChain alongNodes(std::vector<std::complex<double>> node) {
   WallChain w;
-  for (int k : d.body) w.node.push_back(d.z[k]);
+  w.node = std::move(node);
   const std::size_t n = w.node.size();
   w.arc.assign(n, 0.0);
   for (std::size_t k = 0; k + 1 < n; ++k) {
-    const cplx dz = w.node[k + 1] - w.node[k];
+    const std::complex<double> dz = w.node[k + 1] - w.node[k];
     w.arc[k + 1] = w.arc[k] + std::abs(dz);
     w.tangent.push_back(dz / std::abs(dz));
+  }
+  return w;
+}
+
+}  // namespace
+
+WallChain WallChain::of(const Domain& d, double band_depth, double corner_angle) {
+  std::vector<cplx> nodes;
+  for (int k : d.body) nodes.push_back(d.z[k]);
+  WallChain w = alongNodes(std::move(nodes));
+  const std::size_t n = w.node.size();
+  for (std::size_t k = 0; k + 1 < n; ++k) {
     const cplx mid = 0.5 * (w.node[k] + w.node[k + 1]);
     w.creates.push_back(mid.imag() <= -band_depth);
   }
@@ -62,6 +77,28 @@ WallChain WallChain::circle(double radius, int panels) {
   }
   for (int k = 0; k < panels; ++k) w.tangent.push_back(cplx(0, 1) * std::exp(cplx(0, dth * (k + 0.5)))), w.creates.push_back(true);
   w.corner.assign(w.node.size(), false);
+  return w;
+}
+
+void WallChain::save(CheckpointWriter& w) const {
+  std::vector<double> c;
+  for (cplx z : node) c.push_back(z.real()), c.push_back(z.imag());
+  w.doubles(c);
+  std::vector<double> flags;
+  for (bool b : creates) flags.push_back(b ? 1 : 0);
+  for (bool b : corner) flags.push_back(b ? 1 : 0);
+  w.doubles(flags);
+}
+
+WallChain WallChain::restore(CheckpointReader& r) {
+  const auto c = r.doubles(), flags = r.doubles();
+  const std::size_t nodes = c.size() / 2;
+  if (c.size() % 2 != 0 || (nodes > 0 && flags.size() != 2 * nodes - 1)) r.fail("a wall chain of inconsistent sizes");
+  std::vector<cplx> z;
+  for (std::size_t k = 0; k < nodes; ++k) z.emplace_back(c[2 * k], c[2 * k + 1]);
+  WallChain w = alongNodes(std::move(z));
+  for (std::size_t k = 0; k + 1 < nodes; ++k) w.creates.push_back(flags[k] != 0);
+  for (std::size_t k = 0; k < nodes; ++k) w.corner.push_back(flags[nodes - 1 + k] != 0);
   return w;
 }
 

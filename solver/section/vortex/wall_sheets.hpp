@@ -56,6 +56,10 @@ struct WallChain {
   // The closed chain of the circle |z| = radius, counter-clockwise from z = radius (the fluid outside),
   // `panels` panels of the arc length radius * 2 pi / panels, all creating, no corners.
   static WallChain circle(double radius, int panels);
+  // An open chain's nodes and flags for a checkpoint (arclength and tangents are rebuilt from the nodes
+  // as of() makes them: the same bits).
+  void save(CheckpointWriter& w) const;
+  static WallChain restore(CheckpointReader& r);
   double wrap(double s) const;  // s into [0, arc.back()) on a closed chain; s itself on an open one
   std::size_t panels() const { return tangent.size(); }
   cplx normal(std::size_t k) const { return cplx(0, -1) * tangent[k]; }  // into the fluid
