@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <fmt/format.h>
 
 #include "ntnu_waves.hpp"
@@ -35,6 +36,20 @@ constexpr NtnuRun kRuns[] = {
     {"3061_2", 1.158, 0.024, {0.15, 0.15, 0.157}},  // roll +15.7 %: not met, guard
 };
 
+// A record's measured response and the NTNU spec simulating over the same window after the front's arrival.
+struct RecordAndSpec {
+  FlumeResponse measured;
+  SectionWaveSpec spec;
+};
+RecordAndSpec recordAndSpec(const NtnuRun& run, const std::filesystem::path& file) {
+  FlumeRecordSpec fs;
+  fs.period = run.period;
+  RecordAndSpec out{analyseFlumeRecord(analysis::readTable(file), fs), waves::test::ntnuSpec(run.period, run.height)};
+  out.spec.window_from = out.measured.window[0] - out.measured.arrival;
+  out.spec.window_to = out.measured.window[1] - out.measured.arrival;
+  return out;
+}
+
 }  // namespace
 
 // Issue 7: roll, heave and sway amplitudes (first harmonic over the steady window of whole periods) within
@@ -47,12 +62,7 @@ TEST(SectionWavesValidation, NtnuFreeSectionInBeamWaves) {
   const char* names[3] = {"sway", "heave", "roll"};
   for (const NtnuRun& run : kRuns) {
     SSFSRVM_REQUIRE_DATA(file, fmt::format("experiments/lewis_section_2d_beam_waves_NTNU/3PPH/{}.csv", run.file));
-    FlumeRecordSpec fs;
-    fs.period = run.period;
-    const FlumeResponse m = analyseFlumeRecord(analysis::readTable(file), fs);
-    SectionWaveSpec s = waves::test::ntnuSpec(run.period, run.height);
-    s.window_from = m.window[0] - m.arrival;
-    s.window_to = m.window[1] - m.arrival;
+    const auto [m, s] = recordAndSpec(run, file);
     const SectionWaveResult r = runSectionInWaves(waves::test::ntnuSection(), s);
     const analysis::Harmonic* sim[3] = {&r.sway, &r.heave, &r.roll};
     const analysis::Harmonic* mea[3] = {&m.sway, &m.heave, &m.roll};
@@ -120,12 +130,7 @@ struct NtnuEnsembleError {
 };
 NtnuEnsembleError viscousEnsemble(const NtnuRun& run, const std::filesystem::path& file, const std::string& wall_layer,
                                   int panels, int steps) {
-  FlumeRecordSpec fs;
-  fs.period = run.period;
-  const FlumeResponse m = analyseFlumeRecord(analysis::readTable(file), fs);
-  SectionWaveSpec s = waves::test::ntnuSpec(run.period, run.height);
-  s.window_from = m.window[0] - m.arrival;
-  s.window_to = m.window[1] - m.arrival;
+  auto [m, s] = recordAndSpec(run, file);
   s.viscous = true;
   s.wall_layer = wall_layer;
   s.body_panels = panels;
