@@ -154,7 +154,8 @@ void addPmmCommand(CLI::App& analyze, Runner& run) {
   auto* cmd = analyze.add_subcommand(
       "pmm",
       "Hydrodynamic derivatives of a pure-sway (or --yaw: pure-yaw) PMM record by first-harmonic analysis over "
-      "whole periods, non-dimensional as seed 001 section 4.1; mean sinkage and trim when their columns are given");
+      "whole periods, non-dimensional as seed 001's tables (forces over 0.5 rho u^2 Lpp T, analysis/pmm.hpp; the section "
+      "4.1 form over Lpp^2 beside it in --json); mean sinkage and trim when their columns are given");
   static PmmCliOptions o;
   cmd->add_option("file", o.file, "Record (CSV): time, sway force Y (N, +port), yaw moment N (N m, +bow to port)")
       ->required();
@@ -167,6 +168,7 @@ void addPmmCommand(CLI::App& analyze, Runner& run) {
   cmd->add_option("--ymax", o.test.y_max, "Sway amplitude (m)")->required()->check(CLI::PositiveNumber);
   cmd->add_option("--period", o.test.period, "Motion period (s)")->required()->check(CLI::PositiveNumber);
   cmd->add_option("--lpp", o.test.lpp, "Length between perpendiculars (m)")->required()->check(CLI::PositiveNumber);
+  cmd->add_option("--draft", o.test.draft, "Draft T of the non-dimensional forms (m)")->required()->check(CLI::PositiveNumber);
   cmd->add_option("--rho", o.test.rho, "Water density (kg/m^3)")->capture_default_str();
   cmd->add_option("--t-start", o.test.t_start, "Start of the analysis window (s)")->capture_default_str();
   cmd->add_option("--t-end", o.test.t_end, "End of the analysis window (s); default: the end of the record");

@@ -1,6 +1,6 @@
 // `ssfsrvm pmm CASE.toml [--set k=v] [--out DIR] [--json]`: a captive PMM test as a ship run (the
-// case's [pmm] table, solver/cases/ship_case.hpp) and its derivatives in seed 001's non-dimensional
-// form (Yv, Yvdot, Nv, Nvdot or the yaw set, sinkage, trim) beside the measured values of the same
+// case's [pmm] table, solver/cases/ship_case.hpp) and its derivatives in seed 001's tables'
+// non-dimensional form (analysis/pmm.hpp; Yv, Yvdot, Nv, Nvdot or the yaw set, sinkage, trim) beside the measured values of the same
 // test (seed 001 Tables 4 and 6). `--matrix [--tests C,D]` runs the case once per condition of seed
 // 001's Table 5 (solver/cases/pmm_matrix.hpp) into DIR/<test>/ and writes DIR/pmm_matrix.{csv,md}.
 #include <cmath>

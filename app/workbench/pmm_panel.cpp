@@ -28,7 +28,7 @@ bool isCsv(const std::filesystem::path& p) {
 
 PmmInput::PmmInput() {
   test.motion = analysis::PmmMotion::PureSway;
-  test.u = 0.599, test.y_max = 0.2, test.period = 20, test.lpp = 3.984, test.rho = 1000, test.t_start = 0;
+  test.u = 0.599, test.y_max = 0.2, test.period = 20, test.lpp = 3.984, test.draft = 0.163, test.rho = 1000, test.t_start = 0;
 }
 
 PmmView analysePmmRecord(const PmmInput& in) {
@@ -256,6 +256,7 @@ void PmmPanel::draw(const render::UiFonts& fonts) {
     field("y_max", &input_.test.y_max, "sway amplitude [m]");
     field("T", &input_.test.period, "motion period [s]");
     field("Lpp", &input_.test.lpp, "length between perpendiculars [m]");
+    field("T_m", &input_.test.draft, "draft of the non-dimensional forms [m] (seed 001's tables: forces over 0.5 rho u^2 Lpp T)");
     field("h/T", &input_.h_over_t, "water depth over draft: picks the measured values");
     field("t0", &input_.test.t_start, "start of the analysis window [s]");
   }

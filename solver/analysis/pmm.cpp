@@ -16,6 +16,7 @@ PmmResult analysePmm(const PmmTest& test, const PmmRecord& rec) {
   if (!(test.y_max > 0)) throw InputError(what, fmt::format("y_max must be positive (got {} m)", test.y_max));
   if (!(test.period > 0)) throw InputError(what, fmt::format("period must be positive (got {} s)", test.period));
   if (!(test.lpp > 0)) throw InputError(what, fmt::format("Lpp must be positive (got {} m)", test.lpp));
+  if (!(test.draft > 0)) throw InputError(what, fmt::format("the draft T must be positive (got {} m)", test.draft));
   if (rec.sway_force.size() != rec.t.size() || rec.yaw_moment.size() != rec.t.size())
     throw InputError(what, "force and moment records must have one value per time sample");
   PmmResult r;
@@ -24,7 +25,9 @@ PmmResult analysePmm(const PmmTest& test, const PmmRecord& rec) {
   const double t_end = test.t_end.value_or(rec.t.empty() ? 0.0 : rec.t.back());
   r.y_fit = firstHarmonic(rec.t, rec.sway_force, r.omega, test.t_start, t_end, what);
   r.n_fit = firstHarmonic(rec.t, rec.yaw_moment, r.omega, test.t_start, t_end, what);
-  const double q = 0.5 * test.rho, u = test.u, L = test.lpp;
+  // q carries the draft: every force over 0.5 rho u^2 L T, moment over 0.5 rho u^2 L^2 T (pmm.hpp).
+  const double q = 0.5 * test.rho * test.draft / test.lpp, u = test.u, L = test.lpp;
+  r.to_section_4_1 = test.draft / test.lpp;
   if (test.motion == PmmMotion::PureSway) {
     // Y = Y_v v + Y_vdot v_dot with v = -v_max sin, v_dot = -v_dot_max cos.
     r.amplitude_rate = test.y_max * r.omega;
@@ -67,12 +70,18 @@ nlohmann::json pmmJson(const PmmTest& test, const PmmResult& r) {
   j[sway ? "Nvdot" : "Nrdot"] = r.n_acc;
   j["Y_mean"] = r.y_mean;
   j["N_mean"] = r.n_mean;
+  j["nondimensional"] = "seed 001 Tables 4, 6: force / (0.5 rho u^2 Lpp T), moment / (0.5 rho u^2 Lpp^2 T)";
+  const double k = r.to_section_4_1;
+  j["section_4_1_form"] = {{sway ? "Yv" : "Yr", k * r.y_rate},  {sway ? "Yvdot" : "Yrdot", k * r.y_acc},
+                           {sway ? "Nv" : "Nr", k * r.n_rate},  {sway ? "Nvdot" : "Nrdot", k * r.n_acc},
+                           {"Y_mean", k * r.y_mean},            {"N_mean", k * r.n_mean}};
   j["sinkage"] = r.sinkage ? nlohmann::json(*r.sinkage) : nlohmann::json(nullptr);
   j["trim"] = r.trim ? nlohmann::json(*r.trim) : nlohmann::json(nullptr);
   j["periods"] = r.y_fit.periods;
   j["window_s"] = {r.y_fit.t0, r.y_fit.t1};
   j["u_m_s"] = test.u;
   j["lpp_m"] = test.lpp;
+  j["draft_m"] = test.draft;
   j["y_max_m"] = test.y_max;
   j["period_s"] = test.period;
   j["Y_residual_N"] = r.y_fit.residual;

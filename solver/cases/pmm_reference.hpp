@@ -2,7 +2,8 @@
 // Published PMM results to compare with: seed 001 (DTC, 1:89.11, Lpp 3.984 m, T 0.163 m, pure sway in
 // shallow water). Its Table 4 gives the EFD (model test) and CFD (RANS) derivatives of tests C and D
 // (h/T 1.2), Table 6 the measured sinkage and trim of test D and the RANS ones of D-G, Table 5 the
-// matrix of conditions. Non-dimensional as seed 001 section 4.1 (analysis/pmm.hpp). Sinkage and trim
+// matrix of conditions. Non-dimensional as seed 001's tables (forces over 0.5 rho u^2 Lpp T: analysis/pmm.hpp says
+// why not its section 4.1's Lpp^2). Sinkage and trim
 // are held in OUR signs (analysis/pmm.hpp: sinkage' = heave / L, + up; trim' = pitch in rad, + bow
 // down): Zvm* as printed (negative: the ship sinks, growing as h/T falls), Trim* with its sign
 // flipped. The paper's Trim* is negative at every depth; its z axis points down (its section 2, Figure 2),

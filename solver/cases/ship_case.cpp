@@ -100,6 +100,9 @@ void declareShipCase(ParamTable& t, ShipCase& c) {
   t.add("pmm.lpp", &c.pmm_lpp,
         "Length between perpendiculars of the non-dimensional derivatives, sinkage and trim (seed 001 section 4.1); "
         "0: the hull's waterline length", "m").range(0.0, 1e4);
+  t.add("pmm.draft", &c.pmm_draft,
+        "Draft T of the non-dimensional derivatives (seed 001's tables: forces over 0.5 rho u^2 Lpp T, analysis/pmm.hpp); "
+        "0: the hull's draft at its condition", "m").range(0.0, 1e3);
   t.add("fluid.depth", &c.depth, "Water depth; 0: deep water", "m").range(0.0, 1e4);
   t.add("fluid.nu", &c.nu, "Kinematic viscosity", "m^2/s").range(0.0, 1.0);
   t.add("fluid.g", &c.g, "Gravity", "m/s^2").range(0.1, 100.0);
@@ -364,7 +367,7 @@ public:
     ds.share = placement_.share;
     ds.max_blobs = static_cast<std::size_t>(std::max(case_.max_blobs, 0));
     ds.piercing_only = case_.station_model == "flow";  // the section flow has one body piercing the surface
-    setPmm(ds, case_.pmm_lpp > 0 ? case_.pmm_lpp : h.waterline_length);
+    setPmm(ds, case_.pmm_lpp > 0 ? case_.pmm_lpp : h.waterline_length, case_.pmm_draft > 0 ? case_.pmm_draft : -h.lowest_z_earth);
     if (waves()) {
       const auto& w = case_.waves;
       if (!(w.period > 0)) throw InputError("waves.period", "regular waves need a period > 0");
@@ -644,7 +647,7 @@ private:
 
   // The captive PMM motion of seed 001 eq. (1) (analysis/pmm.hpp has the conventions): sway
   // y = y_max cos(omega t); for yaw also psi = -psi_max sin(omega t), psi_max = atan(y_max omega / U).
-  void setPmm(ship::DriverSpec& ds, double lpp) {
+  void setPmm(ship::DriverSpec& ds, double lpp, double draft) {
     if (case_.pmm_motion == "none") return;
     if (!(case_.pmm_y_max > 0) || !(case_.pmm_period > 0))
       throw InputError("pmm", "a PMM test needs pmm.y_max > 0 and pmm.period > 0");
@@ -656,6 +659,7 @@ private:
     pmm_->y_max = case_.pmm_y_max;
     pmm_->period = case_.pmm_period;
     pmm_->lpp = lpp;
+    pmm_->draft = draft;
     pmm_->rho = ci().rho;
     pmm_->t_start = case_.pmm_skip_periods * case_.pmm_period;
     const double a = case_.pmm_y_max, w = 2 * std::numbers::pi / case_.pmm_period;

@@ -70,6 +70,7 @@ struct ShipCase {
   double pmm_y_max = 0, pmm_period = 0;  // m, s
   double pmm_skip_periods = 1;           // periods left out of the analysis (the start-up)
   double pmm_lpp = 0;                    // m, the non-dimensional forms' length; 0: the waterline length
+  double pmm_draft = 0;                  // m, their draft; 0: the hull's
   // Fluid (rho is condition.rho, key fluid.rho)
   double depth = 0;  // m, water depth; 0: deep
   double nu = 1.0e-6, g = 9.81;

@@ -79,7 +79,7 @@ endif()
 # PMM analysis of a synthetic pure-sway record whose derivatives are known (see the file's header):
 # the text output rounds to 5 decimals, so an exact analysis prints the table values themselves.
 set(pmm_args analyze pmm ${CMAKE_CURRENT_LIST_DIR}/data/pmm_sway_synthetic.csv --u 0.599 --ymax 0.2 --period 20
-    --lpp 3.984 --heave-column heave --pitch-column pitch)
+    --lpp 3.984 --draft 0.163 --heave-column heave --pitch-column pitch)
 run(analyze_pmm ${pmm_args})
 foreach(expect "Yv +-0\\.21860" "Yvdot +-0\\.14610" "Nv +-0\\.12140" "Nvdot +0\\.00750" "sinkage +-0\\.004833" "trim +-0\\.001464")
   if(NOT OUT MATCHES "${expect}")

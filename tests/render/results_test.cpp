@@ -429,7 +429,7 @@ TEST(Pmm, PanelNumbersAreTheAnalysers) {
   rec.heave = table.numbers("heave");
   rec.pitch = table.numbers("pitch");
   an::PmmTest test;
-  test.u = 0.599, test.y_max = 0.2, test.period = 20, test.lpp = 3.984;
+  test.u = 0.599, test.y_max = 0.2, test.period = 20, test.lpp = 3.984, test.draft = 0.163;
   const an::PmmResult ref = an::analysePmm(test, rec);
   EXPECT_EQ(v.result->y_rate, ref.y_rate);
   EXPECT_EQ(v.result->y_acc, ref.y_acc);

@@ -10,22 +10,26 @@ using namespace ssfsrvm::analysis;
 
 namespace {
 
-// The seed 001 test C conditions (its Table 5): DTC 1:89.11, Lpp 3.984 m, u 0.599 m/s, y_max 0.2 m, T 20 s.
+// The seed 001 test C conditions (its Table 5): DTC 1:89.11, Lpp 3.984 m, T 0.163 m, u 0.599 m/s,
+// y_max 0.2 m, period 20 s.
 PmmTest testC(PmmMotion m) {
   PmmTest p;
   p.motion = m;
-  p.u = 0.599, p.y_max = 0.2, p.period = 20, p.lpp = 3.984, p.rho = 1000, p.t_start = 10;
+  p.u = 0.599, p.y_max = 0.2, p.period = 20, p.lpp = 3.984, p.draft = 0.163, p.rho = 1000, p.t_start = 10;
   return p;
 }
+
+// 0.5 rho L T: the tables' force scale over u^2 (pmm.hpp); a moment's has one more L.
+double forceScale(const PmmTest& p) { return 0.5 * p.rho * p.lpp * p.draft; }
 
 }  // namespace
 
 TEST(Pmm, PureSwayRecoversTheDerivativesOfALinearModel) {
   const PmmTest p = testC(PmmMotion::PureSway);
   // Loads built from known dimensional derivatives, with the seed's EFD values (Table 4, u 0.599) as targets.
-  const double q = 0.5 * p.rho, L = p.lpp, u = p.u, w = 2 * M_PI / p.period;
-  const double Yv = -0.2186 * q * u * L * L, Yvd = -0.1461 * q * L * L * L;
-  const double Nv = -0.1214 * q * u * L * L * L, Nvd = 0.0075 * q * L * L * L * L;
+  const double q = forceScale(p), L = p.lpp, u = p.u, w = 2 * M_PI / p.period;
+  const double Yv = -0.2186 * q * u, Yvd = -0.1461 * q * L;
+  const double Nv = -0.1214 * q * u * L, Nvd = 0.0075 * q * L * L;
   std::mt19937_64 rng(3);
   std::normal_distribution<double> noise(0.0, 0.05);  // N, a noisy carriage
   PmmRecord r;
@@ -40,7 +44,7 @@ TEST(Pmm, PureSwayRecoversTheDerivativesOfALinearModel) {
   const PmmResult res = analysePmm(p, r);
   EXPECT_EQ(res.y_fit.periods, 3);
   // The noise (0.05 N over 1200 samples) bounds the error of the first harmonics to ~0.003 N;
-  // against amplitudes of ~0.14 N (Y_v v_max), that is a few per mille. Tolerances: 2 %.
+  // against amplitudes of ~2.7 N (Y_v v_max), that is about a per mille. Tolerances: 2 %.
   EXPECT_NEAR(res.y_rate, -0.2186, 0.02 * 0.2186);
   EXPECT_NEAR(res.y_acc, -0.1461, 0.02 * 0.1461);
   EXPECT_NEAR(res.n_rate, -0.1214, 0.02 * 0.1214);
@@ -49,17 +53,20 @@ TEST(Pmm, PureSwayRecoversTheDerivativesOfALinearModel) {
   ASSERT_TRUE(res.sinkage && res.trim);
   EXPECT_NEAR(*res.sinkage, -0.004833, 1e-6);
   EXPECT_NEAR(*res.trim, -0.001464, 1e-9);
-  EXPECT_NEAR(res.y_mean, 0.2 / (q * u * u * L * L), 1e-3);
+  EXPECT_NEAR(res.y_mean, 0.2 / (q * u * u), 1e-3);
   const auto j = pmmJson(p, res);
   EXPECT_TRUE(j.contains("Yv") && j.contains("Nvdot") && j.contains("sinkage"));
+  // Seed 001 section 4.1's printed form (over L^2, L^3): the same figures times T / L.
+  EXPECT_DOUBLE_EQ(j["section_4_1_form"]["Yv"].get<double>(), res.y_rate * p.draft / p.lpp);
+  EXPECT_DOUBLE_EQ(j["section_4_1_form"]["Nvdot"].get<double>(), res.n_acc * p.draft / p.lpp);
 }
 
 TEST(Pmm, PureYawRecoversTheYawDerivatives) {
   const PmmTest p = testC(PmmMotion::PureYaw);
-  const double q = 0.5 * p.rho, L = p.lpp, u = p.u, w = 2 * M_PI / p.period;
+  const double q = forceScale(p), L = p.lpp, u = p.u, w = 2 * M_PI / p.period;
   const double psi_max = std::atan(p.y_max * w / u);
-  const double Yr = 0.05 * q * u * L * L * L, Yrd = -0.01 * q * L * L * L * L;
-  const double Nr = -0.03 * q * u * L * L * L * L, Nrd = -0.002 * q * L * L * L * L * L;
+  const double Yr = 0.05 * q * u * L, Yrd = -0.01 * q * L * L;
+  const double Nr = -0.03 * q * u * L * L, Nrd = -0.002 * q * L * L * L;
   PmmRecord r;
   for (double t = 0; t <= 50; t += 0.02) {
     const double rr = -psi_max * w * std::cos(w * t), rd = psi_max * w * w * std::sin(w * t);
@@ -83,5 +90,9 @@ TEST(Pmm, BadInputSaysWhat) {
   r.yaw_moment = {0, 1, 2};
   EXPECT_THROW(analysePmm(p, r), ssfsrvm::InputError);
   p.u = 0;
+  EXPECT_THROW(analysePmm(p, r), ssfsrvm::InputError);
+  p = testC(PmmMotion::PureSway);
+  p.draft = 0;  // the tables' forms need the draft
+  r.sway_force = {0, 1, 2};
   EXPECT_THROW(analysePmm(p, r), ssfsrvm::InputError);
 }

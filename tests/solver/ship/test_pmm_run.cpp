@@ -67,7 +67,8 @@ TEST(PmmRun, PureSwayOfACylinderGivesItsAddedMassAsYvdot) {
   const nlohmann::json p = runToEnd(cylinderPmm(dir, "sway"), dir / "out");
   ASSERT_FALSE(p.contains("error")) << p.dump();
   const double a22 = 2 * 1000.0 * kRadius * kRadius / kPi;
-  const double yvdot = -a22 * kLength / (0.5 * 1000.0 * std::pow(kLength, 3));  // seed 001 section 4.1
+  // Seed 001's tables' form (analysis/pmm.hpp): over 0.5 rho L^2 T, T the draft (= the radius here).
+  const double yvdot = -a22 * kLength / (0.5 * 1000.0 * std::pow(kLength, 2) * kRadius);
   std::printf("pure sway: Yvdot' %.6f (closed form %.6f, %+.2f %%), Yv' %.3g, Nvdot' %.3g, Nv' %.3g\n",
               p["Yvdot"].get<double>(), yvdot, 100 * (p["Yvdot"].get<double>() / yvdot - 1), p["Yv"].get<double>(),
               p["Nvdot"].get<double>(), p["Nv"].get<double>());
@@ -85,16 +86,21 @@ TEST(PmmRun, PureSwayOfACylinderGivesItsAddedMassAsYvdot) {
 }
 
 // pmm.lpp is the length of the non-dimensional forms (seed 001 uses Lpp, not the waterline length):
-// the same run with lpp = 2.5 m gives Yvdot' = Yvdot / (0.5 rho Lpp^3), the load being the same.
-TEST(PmmRun, TheStatedLppIsTheLengthOfTheNonDimensionalForms) {
+// the same run with lpp = 2.5 m gives Yvdot' = Yvdot / (0.5 rho Lpp^2 T), the load being the same; and
+// pmm.draft likewise for T.
+TEST(PmmRun, TheStatedLppAndDraftAreTheLengthsOfTheNonDimensionalForms) {
   const auto dir = scratch("lpp");
   ShipCase c = cylinderPmm(dir, "sway");
   const nlohmann::json wl = runToEnd(c, dir / "waterline");
   c.pmm_lpp = 2.5;
   const nlohmann::json lpp = runToEnd(c, dir / "lpp");
   ASSERT_FALSE(wl.contains("error") || lpp.contains("error"));
-  EXPECT_NEAR(lpp["Yvdot"].get<double>(), wl["Yvdot"].get<double>() * std::pow(kLength / 2.5, 3),
+  EXPECT_NEAR(lpp["Yvdot"].get<double>(), wl["Yvdot"].get<double>() * std::pow(kLength / 2.5, 2),
               1e-9 * std::abs(wl["Yvdot"].get<double>()));
+  EXPECT_DOUBLE_EQ(wl["draft_m"].get<double>(), kRadius);  // 0: the hull's draft
+  c.pmm_draft = 0.1;
+  const nlohmann::json draft = runToEnd(c, dir / "draft");
+  EXPECT_NEAR(draft["Yvdot"].get<double>(), lpp["Yvdot"].get<double>() * kRadius / 0.1, 1e-9 * std::abs(lpp["Yvdot"].get<double>()));
 }
 
 TEST(PmmRun, PureYawOfACylinderGivesItsAddedInertiaAsNrdot) {
@@ -103,7 +109,7 @@ TEST(PmmRun, PureYawOfACylinderGivesItsAddedInertiaAsNrdot) {
   ASSERT_FALSE(p.contains("error")) << p.dump();
   const double a22 = 2 * 1000.0 * kRadius * kRadius / kPi;
   // sum(L^2 dL) -> L^3 / 12 over the length for fine strips.
-  const double nrdot = -a22 * std::pow(kLength, 3) / 12 / (0.5 * 1000.0 * std::pow(kLength, 5));
+  const double nrdot = -a22 * std::pow(kLength, 3) / 12 / (0.5 * 1000.0 * std::pow(kLength, 4) * kRadius);
   std::printf("pure yaw: Nrdot' %.6f (closed form %.6f, %+.2f %%), Nr' %.3g, Yrdot' %.3g\n", p["Nrdot"].get<double>(),
               nrdot, 100 * (p["Nrdot"].get<double>() / nrdot - 1), p["Nr"].get<double>(), p["Yrdot"].get<double>());
   EXPECT_EQ(p["motion"], "pure_yaw");

@@ -4,7 +4,8 @@
 // matrix driver (runPmmMatrix, as `ssfsrvm pmm --matrix`) with cheap numerics that fit CI: 10
 // planes, 40 body panels, dt 0.08 s, 40 s (the second 20 s period analysed). Test D at these
 // numerics against the case-file-like 16 planes/60 panels/dt 0.04/60 s of test_pmm_dtc (in
-// brackets), with the quadratic body pressure and d V_n / dt: Y'v -0.0336 (-0.0331), N'v -0.00862
+// brackets; derivatives in this header in seed 001 section 4.1's L^2 form, the tables' form being
+// L / T = 24.44 times them: analysis/pmm.hpp), with the quadratic body pressure and d V_n / dt: Y'v -0.0336 (-0.0331), N'v -0.00862
 // (-0.00915), Y'vdot -0.0185 (-0.0192), N'vdot +0.00278 (+0.00296), sinkage' +6.3e-5 (-1.0e-4),
 // trim' -0.0179 (-0.0164). Sinkage' is now a small residual (the linear and the two new terms
 // nearly cancel) that these numerics do not resolve: it has the other sign at the finer ones.
@@ -50,7 +51,10 @@ TEST(PmmTrendsDtc, FiguresFallAsTheWaterDeepens) {
     std::printf("%-8s h/T 1.2 %+.5g  1.5 %+.5g  3 %+.5g  10 %+.5g\n", key.c_str(), v[key][0], v[key][1], v[key][2], v[key][3]);
 
   // Committed values (2026-12-14, these numerics, with the body pressure's quadratic term and the
-  // deforming sections' d V_n / dt in phi_t: solver/section/README.md, "Squat"), h/T 1.2, 1.5, 3, 10.
+  // deforming sections' d V_n / dt in phi_t: solver/section/README.md, "Squat"), h/T 1.2, 1.5, 3, 10,
+  // the derivatives in seed 001's tables' form (over 0.5 rho u L T, analysis/pmm.hpp): since 2026-12-14
+  // (eighth session) the committed section 4.1 figures (over L^2; those below in this comment) times
+  // L / T = 3.984 / 0.163, the loads unchanged.
   // Before those (linear -rho phi_t with the rate left out): Yv -0.033434, -0.01582, -0.0063018,
   // -0.0045538; Yvdot -0.018902, -0.012824, -0.0069223, -0.0055221; Nv -0.011577, -0.0076627,
   // -0.0041473, -0.0033626; Nvdot +0.0027461, +0.0011313, +0.0001372, -4.9851e-05; sinkage +0.0013647,
@@ -59,10 +63,10 @@ TEST(PmmTrendsDtc, FiguresFallAsTheWaterDeepens) {
   // +0.00033 (the cross term of the steady deformation flow and the sway flow in |u|^2 is linear in
   // the sway: Yv and Nv move at every depth).
   const std::map<std::string, std::vector<double>> committed = {
-      {"Yv", {-0.033578, -0.014189, -0.0033026, -0.0013904}},
-      {"Yvdot", {-0.018493, -0.012522, -0.0068313, -0.0055042}},
-      {"Nv", {-0.0086166, -0.0039195, +0.00018467, +0.0010794}},
-      {"Nvdot", {+0.0027757, +0.0010713, +9.7812e-05, -6.0674e-05}},
+      {"Yv", {-0.8207, -0.3468, -0.080721, -0.033984}},
+      {"Yvdot", {-0.452, -0.30606, -0.16697, -0.13453}},
+      {"Nv", {-0.2106, -0.095799, +0.0045137, +0.026382}},
+      {"Nvdot", {+0.067843, +0.026184, +0.0023907, -0.001483}},
       {"sinkage", {+6.2854e-05, +0.00033307, +0.00027334, -3.0491e-05}},
       {"trim", {-0.01785, -0.016063, -0.012134, -0.0083148}}};
   // Magnitudes fall from each depth to the next deeper one (seed 001): Yv, Yvdot, Nvdot and trim at
