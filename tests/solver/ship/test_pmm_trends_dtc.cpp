@@ -52,9 +52,10 @@ TEST(PmmTrendsDtc, FiguresFallAsTheWaterDeepens) {
 
   // Committed values (2026-12-14, these numerics, with the body pressure's quadratic term and the
   // deforming sections' d V_n / dt in phi_t: solver/section/README.md, "Squat"), h/T 1.2, 1.5, 3, 10,
-  // the derivatives in seed 001's tables' form (over 0.5 rho u L T, analysis/pmm.hpp): since 2026-12-14
-  // (eighth session) the committed section 4.1 figures (over L^2; those below in this comment) times
-  // L / T = 3.984 / 0.163, the loads unchanged.
+  // the derivatives in seed 001's tables' form (over 0.5 rho u L T, analysis/pmm.hpp), measured again
+  // 2026-12-14 (eighth session). The values held before were of the mesh's waterline length 4.056 m,
+  // not rescaled when pmm.lpp = 3.984 m came in (the 10 % band hid the (4.056 / 3.984)^k = 1.8-7.4 %);
+  // the figures below in this comment are in that older L^2 form.
   // Before those (linear -rho phi_t with the rate left out): Yv -0.033434, -0.01582, -0.0063018,
   // -0.0045538; Yvdot -0.018902, -0.012824, -0.0069223, -0.0055221; Nv -0.011577, -0.0076627,
   // -0.0041473, -0.0033626; Nvdot +0.0027461, +0.0011313, +0.0001372, -4.9851e-05; sinkage +0.0013647,
@@ -63,16 +64,16 @@ TEST(PmmTrendsDtc, FiguresFallAsTheWaterDeepens) {
   // +0.00033 (the cross term of the steady deformation flow and the sway flow in |u|^2 is linear in
   // the sway: Yv and Nv move at every depth).
   const std::map<std::string, std::vector<double>> committed = {
-      {"Yv", {-0.8207, -0.3468, -0.080721, -0.033984}},
-      {"Yvdot", {-0.452, -0.30606, -0.16697, -0.13453}},
-      {"Nv", {-0.2106, -0.095799, +0.0045137, +0.026382}},
-      {"Nvdot", {+0.067843, +0.026184, +0.0023907, -0.001483}},
-      {"sinkage", {+6.2854e-05, +0.00033307, +0.00027334, -3.0491e-05}},
+      {"Yv", {-0.85067, -0.35947, -0.08367, -0.035225}},
+      {"Yvdot", {-0.47698, -0.32298, -0.1762, -0.14197}},
+      {"Nv", {-0.22225, -0.1011, +0.0047631, +0.02784}},
+      {"Nvdot", {+0.07289, +0.028131, +0.0025685, -0.0015933}},
+      {"sinkage", {+6.3992e-05, +0.0003391, +0.00027828, -3.1043e-05}},
       {"trim", {-0.01785, -0.016063, -0.012134, -0.0083148}}};
   // Magnitudes fall from each depth to the next deeper one (seed 001): Yv, Yvdot, Nvdot and trim at
   // every step; Nv and sinkage NOT at one step each, which is left out of the trend check and held by
-  // the values: Nv changes sign between h/T 1.5 and 3 (|N'v| 1.8e-4 at h/T 3 against 1.1e-3 at 10),
-  // and sinkage' at h/T 1.2 (+6.3e-5) is smaller than at 1.5 (+3.3e-4). The sign of sinkage and trim
+  // the values: Nv changes sign between h/T 1.5 and 3 (|N'v| 0.0048 at h/T 3 against 0.028 at 10),
+  // and sinkage' at h/T 1.2 (+6.4e-5) is smaller than at 1.5 (+3.4e-4). The sign of sinkage and trim
   // is not the paper's: the planes lift the ship a little (sinkage' > 0, the paper's Zvm* < 0) at
   // h/T 1.2-3 and trim it by the stern (trim' < 0; the paper's RANS by the bow) at every depth;
   // N'vdot changes sign at h/T 10 (the paper gives no value there). The values guard those.
