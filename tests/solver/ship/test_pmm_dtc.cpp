@@ -1,23 +1,22 @@
 // Seed 001 test D (DTC 1:89.11, pure sway, h/T 1.2, u 0.872 m/s, y_max 0.2 m, T 20 s) with inviscid
 // flow planes, against the measured derivatives (seed 001 Table 4, EFD) and sinkage and trim (Table 6).
-// The agreement is NOT there: the inviscid 2-D+t planes have no lift (no vortex shedding from the
-// hull) and no longitudinal shallow-water flow (no squat). This test records the errors of the
-// committed method and fails when any gets worse than the committed figure (issue 7): a regression
-// guard, not a validation. Resolution as the shipped case but coarser (16 planes, 60 body panels,
-// dt 0.04 s): a few CPU minutes (27 min wall on the shared machine). Measured (2026-12-14, with the
-// body pressure's quadratic term and the deforming sections' d V_n / dt in phi_t: solver/section/
-// README.md, "Squat"; error = (computed - measured) / |measured|): Y'v -0.0331 (+95.4 %), N'v -0.00915
-// (+96.9 %), Y'vdot -0.0192 (-391 %), N'vdot +0.00296 (-97.3 %), sinkage' -1.00e-4 (+97.9 %: the sign
-// of the measured -4.833e-3 now, 2 % of its size), trim' -0.0164 (-1223 %: against +1.464e-3, seed
-// 001's Trim* -1.464e-3 in our sign, + bow down; pmm_reference.hpp says why. Until 2026-12-14 the
-// paper's sign was compared as it is printed and this error read -1042 %). Before those two terms:
-// Y'v -0.0334 (95.3 %), N'v -0.0121 (95.9 %), Y'vdot -0.0194 (394 %), N'vdot +0.0029 (97.4 %),
-// sinkage' +1.20e-3 (125 %), trim' -0.0167 (1241 %): Y'v and N'v got worse by 0.1 and 1.0 points
-// (inside their guards), the others better. Since 2026-12-14 the non-dimensional forms use seed
-// 001's Lpp 3.984 m (pmm.lpp in the case file) instead of the mesh's waterline length 4.056 m; the
-// loads are the same, the figures scale by (4.056 / 3.984)^k: Y'v -0.0343 (+95.2 %), N'v -0.00965
-// (+96.8 %), Y'vdot -0.0203 (-407 %: its guard moved from 396 to 412 with the length, not the
-// method), N'vdot +0.00318 (-97.1 %), sinkage' -1.02e-4 (+97.9 %), trim' unchanged.
+// Non-dimensional as seed 001's tables (forces over 0.5 rho u^2 Lpp T: analysis/pmm.hpp says why not
+// its section 4.1's Lpp^2). This test records the errors of the committed method and fails when any
+// gets worse than the committed figure (issue 7): a regression guard, not a validation. Resolution as
+// the shipped case but coarser (16 planes, 60 body panels, dt 0.04 s): a few CPU minutes (14 min wall
+// at load 7 on the shared machine). Measured (2026-12-14, eighth session; error = (computed -
+// measured) / |measured|): Y'v -0.8387 (-17.2 %; the paper's RANS +8.3 %), N'v -0.2360 (+20.7 %; RANS
+// 16.4 %), N'vdot +0.0776 (-28.9 %; RANS 20.9 %), Y'vdot -0.4952 against +0.0066 (-7603 %: the
+// measured value is near zero at this speed, -0.1461 at 0.599 m/s; the strip theory's shallow-water
+// sway added mass has no 3-D relief; RANS +0.0016), sinkage' -1.02e-4 (+97.9 %: the measured sign,
+// 2 % of its size: the 2-D+t planes carry no return flow, no squat; solver/section/README.md,
+// "Squat"), trim' -0.0164 (-1223 %, against +1.464e-3, seed 001's Trim* -1.464e-3 in our sign, +
+// bow down; pmm_reference.hpp says why). At test C's speed (0.599 m/s, the cheap numerics of
+// test_pmm_trends_dtc) the same planes give Y'v -0.845 against -0.2186: the measured derivative
+// triples from 0.599 to 0.872 m/s at h/T 1.2, the planes' is speed-independent; so the agreement
+// at D is not a validation. Until this session the section 4.1 form was compared (Y'v -0.0343,
+// +95.2 %; the loads are the same, the figures differ by L / T = 24.44); the guards below are the
+// errors above plus ~5 points (Y'vdot: ~1 % of its size).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,10 +55,10 @@ TEST(PmmDtc, TestDErrorsDoNotGrow) {
   ASSERT_NE(d, nullptr);
   struct Figure {
     const char* key;
-    double measured, committed_error;  // |error| of the committed method, per cent, with a margin of ~5 points
+    double measured, committed_error;  // |error| of the committed method, per cent, with the margin above
   };
-  const Figure figures[] = {{"Yv", *d->yv, 100},       {"Nv", *d->nv, 100},          {"Yvdot", *d->yvdot, 412},
-                            {"Nvdot", *d->nvdot, 100}, {"sinkage", *d->sinkage, 103}, {"trim", *d->trim, 1228}};
+  const Figure figures[] = {{"Yv", *d->yv, 22},       {"Nv", *d->nv, 26},           {"Yvdot", *d->yvdot, 7700},
+                            {"Nvdot", *d->nvdot, 34}, {"sinkage", *d->sinkage, 103}, {"trim", *d->trim, 1228}};
   for (const auto& f : figures) {
     const double v = p[f.key].get<double>(), err = 100 * (v - f.measured) / std::abs(f.measured);
     std::printf("test D %-8s computed %+.5g measured %+.5g error %+.1f %%\n", f.key, v, f.measured, err);
