@@ -179,13 +179,16 @@ TEST(VortexValidation, ImpulsiveCylinderRe550WithWallSheetsAgainstKL95) {
   checkAgainstKl95({550, "KL95_Re550_Cd_vs_T_cuIBM.txt", 1, 6.6, 6, 0.10, 0.10, 0.3, true, 2});
 }
 
-// Re 1000 with sheets (as Re 550; delta_L = 2 sqrt(2 nu dt) = 0.025 R), seeds 1-2 to T 4.6: every half-T
-// point 1 <= T <= 4 within the issue's 10%, the mean within 10%, the maximum's T within 0.3 (the data,
-// basilisk's KL95 copy, go to T 5; 4-6 not run). Measured (bench runs of the same seeds): -7.9, -3.1, -2.6,
-// -3.1, -4.6, -2.5, +0.7% at T 1, 1.5, ..., 4, mean -2.9%, maximum at T 2.89 against 3.00 (-0.11); single
-// seeds reach -10.2% (seed 1, T 1) and -9.1% (seed 2, T 2.5). Cost: 48 CPU s (733 s wall on the loaded machine).
+// Re 1000 with sheets (as Re 550; delta_L = 2 sqrt(2 nu dt) = 0.025 R), seeds 1-2 to T 5.6: every half-T
+// point 1 <= T <= 5 within the issue's 10%, the mean within 10%, the maximum's T within 0.3. The data
+// (basilisk's KL95 copy) stop at T 5, so T 5-6 of the issue's range cannot be checked at Re 1000.
+// Measured (bench run of the same seeds): -7.9, -3.1, -2.6, -3.1, -4.6, -2.5, +0.7, +1.7, +3.0% at
+// T 1, 1.5, ..., 5, mean -1.7%, maximum at T 2.89 against 3.00 (-0.11); single seeds reach -10.2% (seed 1,
+// T 1) and -9.1% (seed 2, T 2.5), so one seed would not pass. Cost: 95 CPU s (2 seeds to T 5.6, 30k blobs
+// at the end; 148 s wall on the loaded machine), above the ~60 asked: the cheapest form that checks the
+// data's whole range with the ensemble the issue asks for.
 TEST(VortexValidation, ImpulsiveCylinderRe1000WithWallSheetsAgainstKL95) {
-  checkAgainstKl95({1000, "KL95_Re1000_Cd_vs_T_basilisk.txt", 2, 4.6, 4, 0.10, 0.10, 0.3, true, 2});
+  checkAgainstKl95({1000, "KL95_Re1000_Cd_vs_T_basilisk.txt", 2, 5.6, 5, 0.10, 0.10, 0.3, true, 2});
 }
 
 // A flat plate oscillating normal to itself (a bilge keel alone) over KC 1-20 at beta = 2e4: the
