@@ -513,6 +513,7 @@ void StationVortices::recordVortexLoad(const SectionFlow& flow, const std::vecto
   // term -mu sum omega (dX_k - t . V_k ds) per panel; the friction -mu... + mu omega t . V_k ds is
   // friction() below, so the viscous term is friction() - mu sum omega dX_k.
   auto s = slip(flow, f, vel);
+  const std::vector<double> outer_slip = s;
   auto om = wallVorticity(flow);
   if (layer_ == WallLayer::Sheets && sheet_defect_.size() == s.size()) {
     // The slip left after the sheets' creation (zero on the creation panels) and their wall vorticity.
@@ -532,8 +533,36 @@ void StationVortices::recordVortexLoad(const SectionFlow& flow, const std::vecto
     }
   }
   fw += friction(flow, om);
-  vortex_parts_[0] = fv, vortex_parts_[1] = fw, vortex_parts_[2] = fs, vortex_parts_[3] = ff;
+  // The earth-frame wall term (sheets; solver/section/README.md, "The vortex-force load in the earth frame"):
+  // a thin layer's vortex force with velocities relative to the wall is the body-frame suction
+  // rho int U^2 / 2 n_k ds of the slip U it cancels. The part U_p = d phi_p / ds - V_t of it that the station's
+  // potential carries is a flow whose linear pressure the station takes at fixed points of its earth-fixed
+  // domain (-rho dphi_p/dt there): its quadratic pressure there is the earth one, rho int |V_b + U_p t|^2 / 2 n_k
+  // ds (the inviscid station's body_quadratic), and the difference is added here (opt-in). The elements' own velocity
+  // (blobs and counter-vortices) stays relative to the wall: their positions are body-frame.
+  Vec3d fe = Vec3d::Zero(), fl = Vec3d::Zero();
+  if (layer_ == WallLayer::Sheets) {  // computed when off too (a diagnostic then, not in the load)
+    double blob_sum = 0;
+    for (double g : g_) blob_sum += g;
+    for (std::size_t k = 0; k + 1 < d.body.size(); ++k) {
+      const cplx a = d.z[d.body[k]], b = d.z[d.body[k + 1]], r = 0.5 * (a + b) - ref;
+      const double ds = std::abs(b - a);
+      const cplx t = (b - a) / ds, nds = -I * (b - a);
+      const cplx vb = cplx(vel(0), vel(1)) + I * vel(2) * r;  // rigid velocity, u + i v
+      const double vt = (vb * std::conj(t)).real();
+      const double up = (f[d.body[k + 1]].real() - f[d.body[k]].real()) / ds - vt;
+      const double q = rho_ * (up * vt + 0.5 * std::norm(vb));  // (|V_b + U_p t|^2 - U_p^2) / 2
+      fe(0) += q * nds.real(), fe(1) += q * nds.imag(), fe(2) += q * (r.real() * nds.imag() - r.imag() * nds.real());
+      // Diagnostic variant: the whole outer slip but the counter-vortices' (the bound circulation's) part.
+      const cplx wcv = has_centre_ ? std::conj(-I * (-blob_sum) / (2 * kPi * (0.5 * (a + b) - c_))) : cplx(0);  // u + i v, vortex -sum Gamma at c
+      const double ul = (k < outer_slip.size() ? outer_slip[k] : up) - (wcv * std::conj(t)).real();
+      const double ql = rho_ * (ul * vt + 0.5 * std::norm(vb));
+      fl(0) += ql * nds.real(), fl(1) += ql * nds.imag(), fl(2) += ql * (r.real() * nds.imag() - r.imag() * nds.real());
+    }
+  }
+  vortex_parts_[0] = fv, vortex_parts_[1] = fw, vortex_parts_[2] = fs, vortex_parts_[3] = ff, vortex_parts_[4] = fe, vortex_parts_[5] = fl;
   vortex_load_ = fv + fw + fs;
+  if (earth_wall_) vortex_load_ += fe;
   has_vortex_load_ = true;
 }
 

@@ -121,6 +121,7 @@ public:
   //   vortexLoad_k = -rho sum_j Gamma_j (e_z x u_j) . grad X_k(z_j)              (vortex force)
   //                  + rho int_body |u_slip|^2 / 2 n_k ds                          (zero at no-slip)
   //                  - mu oint (omega x n) . (grad X_k - V_k) ds                   (viscous, friction incl.)
+  //                  + the sheets' earth-frame wall term (vortexLoadEarthWall)
   // u_j the blobs' convection velocity (relative to the body near it, as they move), V_k the rigid
   // velocity of unit mode k; evaluated on the state right after the creation (slip about zero).
   const Vec3d& vortexLoad() const { return vortex_load_; }
@@ -131,6 +132,23 @@ public:
   const Vec3d& vortexLoadSlip() const { return vortex_parts_[2]; }
   // Diagnostic: the part of the vortex force from the frame velocity in u_j (-rho sum Gamma_j (e_z x -V_frame) . grad X_k).
   const Vec3d& vortexLoadFrame() const { return vortex_parts_[3]; }
+  // The earth-frame wall term of the sheet layer (in vortexLoad unless off; zero with blobs): with U_p = d phi_p / ds
+  // - V_b . t the slip of the station's potential phi_p (earth-fixed domain, surface and X_k) and V_t the wall's
+  // rigid velocity along t,
+  //   rho int (U_p V_t + |V_b|^2 / 2) n_k ds,
+  // which turns the layer's body-frame suction of that slip, rho int U_p^2 / 2 n_k ds (the sheets' vortex force with
+  // velocities relative to the wall), into the earth-frame one, rho int |V_b + U_p t|^2 / 2 n_k ds, consistent with the
+  // station's linear rate of phi_p at fixed points; the elements' own velocities stay body-frame (their positions
+  // are). Without it a semicircle heaving and rolling in phase in calm water has a mean sway force of the size
+  // rho Omega R V R / 2 (test_station_vortices_earth); derivation in solver/section/README.md, "The vortex-force
+  // load in the earth frame". Off by default (opt-in): on the NTNU section in beam waves it removes the 3041 drift
+  // (sway -3.6 % against +30.3 %) but raises heave at 3031 past 15 % and roll by about 6 points (README).
+  const Vec3d& vortexLoadEarthWall() const { return vortex_parts_[4]; }
+  // Diagnostic (not in the load): the same term with U_p replaced by the whole outer slip less the part the blobs'
+  // counter-vortices induce (the elements' own slip converted too, their bound circulation not).
+  const Vec3d& vortexLoadEarthWallLayer() const { return vortex_parts_[5]; }
+  void setEarthFrameWall(bool on) { earth_wall_ = on; }
+  bool earthFrameWall() const { return earth_wall_; }
   // W at the body nodes (indexed as Domain::body) and the port-waterline mismatch
   // W(port) - Phi_surface(port waterline), the circulation defect of the path.
   std::vector<double> wallPotential(const SectionFlow& flow, const Eigen::VectorXd& phi, const Vec3d& vel,
@@ -248,7 +266,8 @@ private:
   Vec3d wall_load_ = Vec3d::Zero(), removal_load_ = Vec3d::Zero();
   bool has_wall_load_ = false;
   Vec3d vortex_load_ = Vec3d::Zero();
-  Vec3d vortex_parts_[4] = {Vec3d::Zero(), Vec3d::Zero(), Vec3d::Zero(), Vec3d::Zero()};
+  Vec3d vortex_parts_[6] = {Vec3d::Zero(), Vec3d::Zero(), Vec3d::Zero(), Vec3d::Zero(), Vec3d::Zero(), Vec3d::Zero()};
+  bool earth_wall_ = false;
   bool has_vortex_load_ = false;
   double mismatch_ = 0;
   double merge_from_ = 6, merge_cell_ = 1, surface_band_ = 3;

@@ -56,3 +56,9 @@ target_link_libraries(bench_ship_speed_terms PRIVATE ssfsrvm_solver ssfsrvm_warn
 add_executable(bench_wave_drift EXCLUDE_FROM_ALL bench_wave_drift.cpp)
 target_link_libraries(bench_wave_drift PRIVATE ssfsrvm_solver ssfsrvm_warnings)
 target_include_directories(bench_wave_drift PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+
+# The sheet layer's vortex-force load in the station's earth-fixed domain (issue 7; the semicircle check).
+ssfsrvm_add_gtest(test_solver_section_vortex_earth
+  SOURCES test_station_vortices_earth.cpp
+  LIBS ssfsrvm_solver)
+target_include_directories(test_solver_section_vortex_earth PRIVATE ${CMAKE_SOURCE_DIR}/tests)

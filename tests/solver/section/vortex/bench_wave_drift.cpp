@@ -7,10 +7,13 @@
 // slip terms, and the earth-frame correction (the load with the elements' earth velocities instead of their
 // velocities relative to the body, plus the wall's rho int |V_b|^2 / 2 n_k ds): blobs -frame, sheets
 // -rho sum Gamma (e_z x V_b) . grad X_k, wall. With FIX=1 the correction is in the load that moves the body
-// (a prototype of the fix; the sheets' correction is taken after their move, a step's lag).
+// (the full earth-frame form, the prototype of c69f326; the sheets' correction is taken after their move, a step's
+// lag). EARTH=1 puts the sheets' earth-frame wall term (StationVortices::setEarthFrameWall, opt-in) in the station's
+// load; it is printed as a part either way, with two variants of its slip (the elements' own slip too; the potential
+// less the elements' images).
 // Or: semicircle [period_s heave_m roll_rad periods panels steps_per_period seed] (see semicircle()).
 // Args: period_s record.csv seed hold(none|sway|heave|roll, a list) [csv|-] [panels] [steps_per_period]
-// Environment: FIX=1 (the correction in the motion), FIXSLIP=1 (with FIX: also the wall's rho int s V_b . t n_k ds,
+// Environment: EARTH=1 (the station's earth-frame wall term on), FIX=1 (the full earth-frame correction in the motion), FIXSLIP=1 (with FIX: also the wall's rho int s V_b . t n_k ds,
 // s the slip left after the sheets' move, not after their creation as the load's: a rough figure), HEIGHT (m, default 0.024).
 #include <Eigen/Core>
 #include <cmath>
@@ -40,9 +43,9 @@ const cplx I(0, 1);
 // slip x V_b], [4] the sheets' own (body-frame) vortex force, on the state after step() (the sheets moved), and
 // [5] the outer flow's quadratic pressure on the mean wall rho int |u_out|^2 / 2 n_k ds (u_out = V_b + U t, U the
 // outer slip without the sheets): the attached layer's earth-frame load, the inviscid body_quadratic's term.
-std::array<Vec3d, 6> earthCorrection(const SectionFlow& flow, const vortex::StationVortices& v, const Eigen::VectorXd& phi, const Vec3d& vel,
+std::array<Vec3d, 7> earthCorrection(const SectionFlow& flow, const vortex::StationVortices& v, const Eigen::VectorXd& phi, const Vec3d& vel,
                                      double rho, double band_depth, double corner_angle) {
-  std::array<Vec3d, 6> c;
+  std::array<Vec3d, 7> c;
   for (auto& x : c) x = Vec3d::Zero();
   c[0] = -v.vortexLoadFrame();
   const Domain& d = flow.domain();
@@ -72,6 +75,9 @@ std::array<Vec3d, 6> earthCorrection(const SectionFlow& flow, const vortex::Stat
     }
   }
   const auto defect = sh.wallDefect(chain);
+  // [6]: the earth-frame wall term with the slip of the potential less the elements' images (phi_p's response to the
+  // elements alone, solveBoundary with no surface potential and no body velocity), on the state after the step.
+  const auto fp = flow.solveBoundary(phi, vel), fi = flow.solveBoundary(Eigen::VectorXd::Zero(phi.size()), Vec3d::Zero());
   for (std::size_t k = 0; k + 1 < d.body.size(); ++k) {
     const cplx a = d.z[d.body[k]], b = d.z[d.body[k + 1]], m = 0.5 * (a + b), r = m - ref;
     const cplx nds = -I * (b - a);
@@ -81,6 +87,10 @@ std::array<Vec3d, 6> earthCorrection(const SectionFlow& flow, const vortex::Stat
     const double qs = rho * slip * (rigid(m) * std::conj((b - a) / std::abs(b - a))).real();  // rho s V_b . t
     c[3](0) += qs * nds.real(), c[3](1) += qs * nds.imag(), c[3](2) += qs * (r.real() * nds.imag() - r.imag() * nds.real());
     const double qo = 0.5 * rho * std::norm(rigid(m) + U[k] * (b - a) / std::abs(b - a));
+    const double vt = (rigid(m) * std::conj((b - a) / std::abs(b - a))).real();
+    const double up0 = ((fp[d.body[k + 1]] - fi[d.body[k + 1]]).real() - (fp[d.body[k]] - fi[d.body[k]]).real()) / std::abs(b - a) - vt;
+    const double q6 = rho * (up0 * vt + 0.5 * std::norm(rigid(m)));
+    c[6](0) += q6 * nds.real(), c[6](1) += q6 * nds.imag(), c[6](2) += q6 * (r.real() * nds.imag() - r.imag() * nds.real());
     c[5](0) += qo * nds.real(), c[5](1) += qo * nds.imag(), c[5](2) += qo * (r.real() * nds.imag() - r.imag() * nds.real());
   }
   return c;
@@ -114,6 +124,7 @@ int semicircle(double period, double a, double b, int periods, int panels, int p
     vort->setFieldTolerance(1e-6);
     vort->setWallLayer(vortex::WallLayer::Sheets, vortex::StationVortices::kDefaultSheetThicknessWalks * std::sqrt(2 * s.nu * dt), corner,
                        vortex::StationVortices::kDefaultSheetSplit);
+    vort->setEarthFrameWall(std::getenv("EARTH") && std::atoi(std::getenv("EARTH")) != 0);
   }
   const SectionFlow flow(&body, tank.flow, vort);
   Eigen::VectorXd eta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(flow.surfaceSize())), phi = eta;
@@ -126,7 +137,7 @@ int semicircle(double period, double a, double b, int periods, int panels, int p
   const int steps = periods * per;
   Vec3d body_mean = Vec3d::Zero(), earth_mean = Vec3d::Zero(), parts[5] = {Vec3d::Zero(), Vec3d::Zero(), Vec3d::Zero(), Vec3d::Zero(), Vec3d::Zero()};
   int nw = 0;
-  double vfm = 0;
+  double vfm = 0, ewall = 0, elayer = 0, eimg = 0;
   for (int n = 0; n < steps; ++n) {
     const double t = n * dt;
     StepMotion m;
@@ -137,7 +148,7 @@ int semicircle(double period, double a, double b, int periods, int panels, int p
     if (n >= steps / 2 && vort->hasVortexLoad()) {
       const Vec3d station = flow.surfaceRest(t + dt, eta, phi) + vort->vortexLoad();
       const auto c = earthCorrection(flow, *vort, phi, m.end.v, s.rho, 3.0 * vort->core(), corner);
-      vfm += vort->vortexLoadForce()(0);
+      vfm += vort->vortexLoadForce()(0), ewall += vort->vortexLoadEarthWall()(0), elayer += vort->vortexLoadEarthWallLayer()(0), eimg += c[6](0);
       body_mean += station, earth_mean += station + c[0] + c[1] + c[2] + c[3];
       for (int i = 0; i < 5; ++i) parts[i] += c[i];
       ++nw;
@@ -145,10 +156,12 @@ int semicircle(double period, double a, double b, int periods, int panels, int p
   }
   fmt::print("semicircle R 0.2 m, T {} s, heave {} m, roll {} rad in phase, {} periods (last {} averaged), {} panels, {} steps/T, seed {}\n",
              period, a, b, periods, periods - periods / 2, panels, per, seed);
-  fmt::print("  mean sway: station (body frame) {:+.4g} N/m, earth frame {:+.4g} N/m (corrections: blobs {:+.4g}, sheets {:+.4g}, wall {:+.4g}, wall slip {:+.4g}); "
+  fmt::print("  mean sway: station ({} frame wall) {:+.4g} N/m, station + the full earth-frame correction {:+.4g} N/m (corrections: blobs {:+.4g}, sheets {:+.4g}, wall {:+.4g}, wall slip {:+.4g}); "
              "the sheets' own vortex force {:+.4g}; the vortex force {:+.4g}; scale rho Omega R V R / 2 = {:.4g} N/m\n",
-             body_mean(0) / nw, earth_mean(0) / nw, parts[0](0) / nw, parts[1](0) / nw, parts[2](0) / nw, parts[3](0) / nw, parts[4](0) / nw, vfm / nw,
+             vort->earthFrameWall() ? "earth" : "body", body_mean(0) / nw, earth_mean(0) / nw, parts[0](0) / nw, parts[1](0) / nw, parts[2](0) / nw, parts[3](0) / nw, parts[4](0) / nw, vfm / nw,
              s.rho * b * w * 0.2 * a * w * 0.2 / 2);
+  fmt::print("  the earth-frame wall term {:+.4g} N/m (in the station's load with EARTH=1); its variant with the elements' own slip {:+.4g} N/m, with the potential less the images {:+.4g} N/m\n", ewall / nw,
+             elayer / nw, eimg / nw);
   return 0;
 }
 
@@ -170,6 +183,7 @@ int main(int argc, char** argv) {
   const int panels = argc > 6 ? std::atoi(argv[6]) : 80;
   const int per = argc > 7 ? std::atoi(argv[7]) : 60;
   const bool fix = std::getenv("FIX") && std::atoi(std::getenv("FIX")) != 0;
+  const bool body_frame = !(std::getenv("EARTH") && std::atoi(std::getenv("EARTH")) != 0);
   const double height = std::getenv("HEIGHT") ? std::atof(std::getenv("HEIGHT")) : 0.024;
 
   const Contour body = waves::test::ntnuSection();
@@ -213,6 +227,7 @@ int main(int argc, char** argv) {
     vort->setSurfaceBand(band);
     vort->setWallLayer(vortex::WallLayer::Sheets, vortex::StationVortices::kDefaultSheetThicknessWalks * std::sqrt(2 * s.nu * dt),
                        corner, vortex::StationVortices::kDefaultSheetSplit);
+    vort->setEarthFrameWall(!body_frame);
   }
   const SectionFlow flow(&body, tank.flow, vort);
   Eigen::VectorXd eta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(flow.surfaceSize())), phi = eta;
@@ -220,11 +235,11 @@ int main(int argc, char** argv) {
   Mat3d M = Mat3d::Zero();
   M.diagonal() << s.body.mass, s.body.mass, s.body.inertia;
   const Vec3d weight(0, -s.body.mass * s.g, 0);
-  constexpr int kParts = 12;
+  constexpr int kParts = 15;
   const char* names[kParts] = {"surfaceRest",         "vortex force (all)",     "  of it blobs' frame part", "viscous",
                                "slip",                "earth corr.: blobs",     "earth corr.: sheets",      "earth corr.: wall",
                                "total (as the station)", "earth corr.: wall slip", "sheets' v. force (moved)",
-                               "outer quadratic pressure"};
+                               "outer quadratic pressure", "earth-frame wall term (in)", "  variant: all but c.-vortices", "  variant: potential less images"};
   const bool fix_slip = std::getenv("FIXSLIP") && std::atoi(std::getenv("FIXSLIP")) != 0;
   std::array<Vec3d, kParts> p;
   Vec3d vel_step = Vec3d::Zero();
@@ -239,7 +254,7 @@ int main(int argc, char** argv) {
     p[0] = flow.surfaceRest(t, eta, phi);
     p[1] = vort->vortexLoadForce(), p[2] = vort->vortexLoadFrame(), p[3] = vort->vortexLoadViscous(), p[4] = vort->vortexLoadSlip();
     const auto c = earthCorrection(flow, *vort, phi, vel_step, s.rho, band * vort->core(), corner);
-    p[5] = c[0], p[6] = c[1], p[7] = c[2], p[9] = c[3], p[10] = c[4], p[11] = c[5];
+    p[5] = c[0], p[6] = c[1], p[7] = c[2], p[9] = c[3], p[10] = c[4], p[11] = c[5], p[12] = vort->vortexLoadEarthWall(), p[13] = vort->vortexLoadEarthWallLayer(), p[14] = c[6];
     p[8] = p[0] + vort->vortexLoad();
     rest += p[8];
     if (fix) rest += c[0] + c[1] + c[2];
@@ -290,8 +305,8 @@ int main(int argc, char** argv) {
     }
   }
   if (out) std::fclose(out);
-  fmt::print("T {} s, H {} m, {} panels, {} steps/T, seed {}, sheets, hold {}, fix {}{}: window {:.2f}-{:.2f} s ({:.1f} periods), core {:.4g} m\n",
-             period, height, panels, per, seed, hold, fix ? "on" : "off", fix && fix_slip ? " (with the wall slip term)" : "", r.window[0], r.window[1], (r.window[1] - r.window[0]) / period,
+  fmt::print("T {} s, H {} m, {} panels, {} steps/T, seed {}, sheets ({} frame wall), hold {}, fix {}{}: window {:.2f}-{:.2f} s ({:.1f} periods), core {:.4g} m\n",
+             period, height, panels, per, seed, body_frame ? "body" : "earth", hold, fix ? "on" : "off", fix && fix_slip ? " (with the wall slip term)" : "", r.window[0], r.window[1], (r.window[1] - r.window[0]) / period,
              vort->core());
   const double w = 2 * std::numbers::pi / period;
   for (int j = 0; j < 3; ++j) {
