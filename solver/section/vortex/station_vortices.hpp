@@ -121,7 +121,7 @@ public:
   //   vortexLoad_k = -rho sum_j Gamma_j (e_z x u_j) . grad X_k(z_j)              (vortex force)
   //                  + rho int_body |u_slip|^2 / 2 n_k ds                          (zero at no-slip)
   //                  - mu oint (omega x n) . (grad X_k - V_k) ds                   (viscous, friction incl.)
-  //                  + the sheets' earth-frame wall term (vortexLoadEarthWall)
+  //                  + the sheets' earth-frame wall term (vortexLoadEarthWall; opt-in)
   // u_j the blobs' convection velocity (relative to the body near it, as they move), V_k the rigid
   // velocity of unit mode k; evaluated on the state right after the creation (slip about zero).
   const Vec3d& vortexLoad() const { return vortex_load_; }
@@ -139,10 +139,10 @@ public:
   // which turns the layer's body-frame suction of that slip, rho int U_p^2 / 2 n_k ds (the sheets' vortex force with
   // velocities relative to the wall), into the earth-frame one, rho int |V_b + U_p t|^2 / 2 n_k ds, consistent with the
   // station's linear rate of phi_p at fixed points; the elements' own velocities stay body-frame (their positions
-  // are). Without it a semicircle heaving and rolling in phase in calm water has a mean sway force of the size
-  // rho Omega R V R / 2 (test_station_vortices_earth); derivation in solver/section/README.md, "The vortex-force
+  // are). Without it a semicircle heaving and rolling in phase in calm water has a mean sway force of 1.3-1.7 times
+  // rho Omega R V R / 2 where the exact one is zero; with it -0.6 to -0.9 times (not explained; test_station_vortices_earth); derivation in solver/section/README.md, "The vortex-force
   // load in the earth frame". Off by default (opt-in): on the NTNU section in beam waves it removes the 3041 drift
-  // (sway -3.6 % against +30.3 %) but raises heave at 3031 past 15 % and roll by about 6 points (README).
+  // (sway -3.6 % against +30.3 %) but raises heave by 3-6 points (3031 past 15 %) and roll by 2-6 (README).
   const Vec3d& vortexLoadEarthWall() const { return vortex_parts_[4]; }
   // Diagnostic (not in the load): the same term with U_p replaced by the whole outer slip less the part the blobs'
   // counter-vortices induce (the elements' own slip converted too, their bound circulation not).
