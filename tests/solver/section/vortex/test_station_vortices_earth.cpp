@@ -83,7 +83,7 @@ SemicircleRun semicircle(bool earth_wall, int panels, int per, int periods, std:
 // The body-frame load (the sheets' velocities relative to the wall, the default) carries the cross term
 // -rho int U_p V_t n_k ds of the earth potential's slip with the wall's rigid velocity, whose mean is not zero here; the
 // opt-in earth-frame wall term converts it (setEarthFrameWall). 40 panels, 30 steps per period, 4 periods (the last 2
-// averaged), seed 1; about 3 CPU s for both runs (the load does not move the prescribed flow, so the two share it).
+// averaged), seed 1; about 6 CPU s for both runs (the load does not move the prescribed flow: the two see one flow).
 // Measured (2026-12-14): body frame +0.929 N/m, with the term -0.449 N/m (the term -1.378; seed 2: +0.860 / -0.496;
 // 80 panels, 60 steps: +0.716 / -0.307, seed 2 +0.891 / -0.403); scale 0.539 N/m. The exact mean is zero to O(delta / R):
 // the term removes the cross term but leaves -0.6 to -0.9 of the scale (not explained; NOT within a quarter of the
