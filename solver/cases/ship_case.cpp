@@ -125,6 +125,10 @@ void declareShipCase(ParamTable& t, ShipCase& c) {
         "Inviscid flow stations: the body pressure's quadratic term -rho |u|^2 / 2 (squat at speed); false: linear "
         "Bernoulli -rho phi_t, the linear theory's (the default: at knife-edge bilge keels the term's mean tip suction is not "
         "resolved by the panels; solver/section/README.md, Squat)");
+  t.add("numerics.shallow_water_outer", &c.shallow_water_outer,
+        "With a speed and fluid.depth: the 3-D outer flow of shallow water that the planes miss (Tuck 1966; the squat), "
+        "a sectional heave force from the calm-pose sections in place of each plane's own long-wave far field "
+        "(solver/ship/shallow_outer.hpp)");
   t.add("numerics.deformation_rate", &c.deformation_rate,
         "Flow stations: the deforming section's normal acceleration d V_n / dt in phi_t's body condition (forward speed)");
   t.add("numerics.merge_every", &c.merge_every, "Viscous stations: same-sign blobs merged every this many steps (0: never)")
@@ -366,6 +370,7 @@ public:
     ds.free = {case_.free_sway, case_.free_heave, case_.free_roll, case_.free_pitch};
     ds.share = placement_.share;
     ds.max_blobs = static_cast<std::size_t>(std::max(case_.max_blobs, 0));
+    if (case_.shallow_water_outer && case_.depth > 0) ds.outer_flow_depth = case_.depth, ds.rho = ci().rho;
     ds.piercing_only = case_.station_model == "flow";  // the section flow has one body piercing the surface
     setPmm(ds, case_.pmm_lpp > 0 ? case_.pmm_lpp : h.waterline_length, case_.pmm_draft > 0 ? case_.pmm_draft : -h.lowest_z_earth);
     if (waves()) {

@@ -84,6 +84,7 @@ struct ShipCase {
   int seed = 1;
   bool viscous = false;    // flow stations: random vortex method
   bool quadratic_pressure = false;  // inviscid flow stations: -rho |u|^2 / 2 on the body (squat; the DTC cases)
+  bool shallow_water_outer = true;  // with speed and a depth: Tuck's outer flow (ship/shallow_outer.hpp)
   bool deformation_rate = true;    // flow stations: the deforming section's d V_n / dt in phi_t
   int merge_every = 5, merge_levels = 6;  // viscous stations: population control (flow_station.hpp)
   double merge_from = 6, merge_cell = 1, merge_near_cell = 0.0625;  // in cores

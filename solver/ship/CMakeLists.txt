@@ -1,4 +1,4 @@
-target_sources(ssfsrvm_solver PRIVATE equation_of_motion.cpp planes.cpp ship_run.cpp quasi_static_station.cpp
+target_sources(ssfsrvm_solver PRIVATE equation_of_motion.cpp planes.cpp ship_run.cpp quasi_static_station.cpp shallow_outer.cpp
   # The ship case (solver/cases/ship_case.*) lives with the cases but builds with the ship layer.
   ${CMAKE_CURRENT_SOURCE_DIR}/../cases/ship_case.cpp
   # Ensembles of seeded ship runs (solver/cases/ensemble_run.*).

@@ -147,6 +147,24 @@ ShipDriver::ShipDriver(ShipModel model, DriverSpec spec, StationFactory factory)
   }
   applyPrescribed(0, state_.position, state_.velocity);
 
+  if (spec_.speed > 0 && spec_.outer_flow_depth > 0) {
+    // The calm-pose section area and waterline breadth on a fine grid over the hull (200 cells: the
+    // outer flow's PV integral converges like the cell size; shallow_outer.hpp).
+    constexpr int kCells = 200;
+    std::vector<double> xs, area, breadth;
+    for (int k = 0; k <= kCells; ++k) {
+      const double x = hull_lo_ + (hull_hi_ - hull_lo_) * k / kCells;
+      double a = 0, b = 0;
+      for (const auto& loop : slicer_->at(x + centre_earth_.x())) {
+        if (!loop.closed) continue;
+        a += geometry::areaBelow(loop, 0);
+        for (const auto& chain : geometry::wettedChains(loop, 0))
+          if (chain.points.size() >= 2) b += std::abs(chain.points.back().x() - chain.points.front().x());
+      }
+      xs.push_back(x), area.push_back(a), breadth.push_back(b);
+    }
+    outer_ = shallowWaterOuter(xs, area, breadth, spec_.speed, spec_.outer_flow_depth, spec_.gravity, spec_.rho);
+  }
   if (spec_.speed > 0) {
     PlaneSpec ps;
     ps.spacing = (c.wl_hi - c.wl_lo) / spec_.stations;
@@ -266,7 +284,8 @@ void ShipDriver::evaluate(const Eigen::Vector4d& q, const Eigen::Vector4d& v) {
   std::vector<StationLoads> sl;
   sl.reserve(stations_.size());
   for (const auto& s : stations_) {
-    const Eigen::Vector3d rest = s.loads.rest - s.loads.added_mass.col(Sway) * yawAcceleration(yaw, s.x, spec_.speed);
+    Eigen::Vector3d rest = s.loads.rest - s.loads.added_mass.col(Sway) * yawAcceleration(yaw, s.x, spec_.speed);
+    rest(Heave) += outer_.at(s.x);
     sl.push_back({s.x, s.width, s.loads.added_mass, rest});
   }
   MotionState ms{q, v};

@@ -60,6 +60,7 @@
 #include "solver/section/station_model.hpp"
 #include "solver/ship/equation_of_motion.hpp"
 #include "solver/ship/planes.hpp"
+#include "solver/ship/shallow_outer.hpp"
 #include "solver/ship/station_share.hpp"
 
 namespace ssfsrvm::ship {
@@ -110,6 +111,10 @@ struct DriverSpec {
   std::shared_ptr<StationShare> share;
   // Vortex blobs allowed in one station (0: no ceiling); more is a NumericalFault (a runaway creation).
   std::size_t max_blobs = 0;
+  // With speed and a depth > 0: the shallow-water outer flow the planes miss (shallow_outer.hpp), a
+  // sectional heave force from the calm-pose sections added to every plane's loads. 0: none.
+  double outer_flow_depth = 0;  // m
+  double rho = 1000;            // kg/m^3, for that force
 };
 
 struct ActiveStation {
@@ -169,6 +174,7 @@ private:
   geometry::Vec3 centre_earth_;
   double hull_lo_ = 0, hull_hi_ = 0;  // translating x extent of the hull
   std::unique_ptr<TrackPlanes> track_;  // speed > 0 only
+  ShallowWaterOuter outer_;             // empty: none (DriverSpec::outer_flow_depth)
   std::vector<ActiveStation> stations_;
   RigidBody body_;
   MotionState state_;

@@ -1,4 +1,4 @@
-ssfsrvm_add_gtest(test_solver_ship SOURCES test_equation_of_motion.cpp test_planes.cpp test_ship_run.cpp LIBS ssfsrvm_solver)
+ssfsrvm_add_gtest(test_solver_ship SOURCES test_equation_of_motion.cpp test_planes.cpp test_ship_run.cpp test_shallow_outer.cpp LIBS ssfsrvm_solver)
 # With the free-surface flow station: tens of seconds, so in the validation set.
 ssfsrvm_add_gtest(test_solver_ship_flow SOURCES test_ship_flow.cpp LIBS ssfsrvm_solver LABELS validation)
 target_include_directories(test_solver_ship_flow PRIVATE ${CMAKE_SOURCE_DIR}/tests)

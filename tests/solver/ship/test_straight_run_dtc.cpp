@@ -1,13 +1,14 @@
 // The DTC (1:89.11) straight ahead in shallow water, h = 2.0 T, heave and pitch free: FHR /
 // MASHCON 2019 open data runs C1 (u 0.327 m/s) and C2 (u 0.872 m/s), ../shared/data/experiments/
 // dtc_fhr_mashcon2019_ship_in_waves/ (SOURCES.md). The measured means come from the records by the
-// same code that averages our runs (steadyMeans). The agreement is NOT there: the inviscid 2-D+t
-// planes carry no longitudinal (return) flow under the hull, which is what makes a ship squat in
-// subcritical shallow water (Tuck 1966; C2's depth Froude number is 0.49); what they do carry, the
-// sections' breathing as they pass, lifts the bow. The body pressure's quadratic term -rho |u|^2 / 2
-// and the sections' changing growth rate in phi_t (issue 7; solver/section/README.md, "Squat") sink
-// the hull, the right sign, by 0.5 and 2.1 mm in C2: they do not turn the sign. This test records the errors of the committed method and fails when any
-// gets worse than the committed figure (issue 7): a regression guard, not a validation.
+// same code that averages our runs (steadyMeans). The inviscid 2-D+t planes carry no longitudinal
+// (return) flow under the hull, which is what makes a ship squat in subcritical shallow water (Tuck
+// 1966; C2's depth Froude number is 0.49); each plane instead sends its section's growth away as long
+// waves, the F -> infinity limit, which lifts the bow. Since 2026-12-14 (eighth session) the driver
+// replaces that common part by Tuck's outer flow (numerics.shallow_water_outer, on;
+// solver/ship/shallow_outer.hpp): C2 now sinks by its measured amount and trims by the bow as
+// measured, too much. This test records the errors of the committed method and fails when any gets
+// worse than the committed figure (issue 7): a regression guard, not a validation.
 //
 // Numerics here: 10 planes, 40 body panels, dt 0.08 s (CI's budget: C1 32 s, C2 20 s simulated,
 // 650 steps, about 2 CPU minutes together on the shared machine). Convergence before the quadratic
@@ -70,8 +71,11 @@ TEST(StraightRunDtc, C1AndC2ErrorsDoNotGrow) {
   // Steps of the physics (same numerics): linear body pressure alone C1 -0.072 mm, +3.876 mm/m;
   // C2 -2.942 mm, +11.516 mm/m (-144 %, +1478 %); with the quadratic term C1 +0.005, +3.904;
   // C2 -2.423, +11.640 (-136.4 %, +1492 %); with d V_n / dt too: the figures above.
-  // The ship still trims by the stern where it trims by the bow, and in C2 it still rises a little.
-  for (const Committed& k : {Committed{"C1", 32.0, 65, 5300}, Committed{"C2", 20.0, 110, 1450}}) {
+  // Those were without the outer flow; with it (2026-12-14, eighth session): C1 sinkage +1.346 mm, trim
+  // -1.045 mm/m (+85.1 %, -1312 %: the sinkage is worse, C1's 0.7 mm being of the size of the +-0.6 mm the
+  // planes' births swing it by; Tuck's F^2 scaling from C2 would give 0.9 mm); C2 +6.842 mm, -1.517 mm/m
+  // (+2.6 %, -81.5 %): both now by the bow. Guards at these plus a margin.
+  for (const Committed& k : {Committed{"C1", 32.0, 90, 1320}, Committed{"C2", 20.0, 8, 87}}) {
     ShipCase c;
     ParamTable t;
     declareShipCase(t, c);
