@@ -487,9 +487,11 @@ std::vector<section::StationView> ShipDriver::views() const {
 }
 
 Eigen::Vector2d stripEquilibrium(const ShipModel& model, const DriverSpec& spec, double rho, int iterations) {
-  // The driver's own sections (same layout, same cut) with hydrostatic stations, all DOFs held.
+  // The driver's own sections (same layout, same cut) with hydrostatic stations, all DOFs held; at
+  // rest, so without the shallow-water outer flow of a speed (a PMM's sinkage is measured from here).
   DriverSpec s = spec;
   s.free = {false, false, false, false};
+  s.outer_flow_depth = 0;
   const double g = spec.gravity;
   auto loadsAt = [&](double heave, double pitch) {
     s.initial_position = Eigen::Vector4d(0, heave, 0, pitch);

@@ -4,19 +4,21 @@
 // its section 4.1's Lpp^2). This test records the errors of the committed method and fails when any
 // gets worse than the committed figure (issue 7): a regression guard, not a validation. Resolution as
 // the shipped case but coarser (16 planes, 60 body panels, dt 0.04 s): a few CPU minutes (14 min wall
-// at load 7 on the shared machine). Measured (2026-12-14, eighth session; error = (computed -
-// measured) / |measured|): Y'v -0.8387 (-17.2 %; the paper's RANS +8.3 %), N'v -0.2360 (+20.7 %; RANS
-// 16.4 %), N'vdot +0.0776 (-28.9 %; RANS 20.9 %), Y'vdot -0.4952 against +0.0066 (-7603 %: the
-// measured value is near zero at this speed, -0.1461 at 0.599 m/s; the strip theory's shallow-water
-// sway added mass has no 3-D relief; RANS +0.0016), sinkage' -1.02e-4 (+97.9 %: the measured sign,
-// 2 % of its size: the 2-D+t planes carry no return flow, no squat; solver/section/README.md,
-// "Squat"), trim' -0.0164 (-1223 %, against +1.464e-3, seed 001's Trim* -1.464e-3 in our sign, +
-// bow down; pmm_reference.hpp says why). At test C's speed (0.599 m/s, the cheap numerics of
-// test_pmm_trends_dtc) the same planes give Y'v -0.845 against -0.2186: the measured derivative
-// triples from 0.599 to 0.872 m/s at h/T 1.2, the planes' is speed-independent; so the agreement
-// at D is not a validation. Until this session the section 4.1 form was compared (Y'v -0.0343,
-// +95.2 %; the loads are the same, the figures differ by L / T = 24.44); the guards below are the
-// errors above plus ~5 points (Y'vdot: ~1 % of its size).
+// at load 7 on the shared machine). Measured (2026-12-14, eighth session, with the shallow-water outer
+// flow matched to the planes: numerics.shallow_water_outer, solver/ship/shallow_outer.hpp; error =
+// (computed - measured) / |measured|): Y'v -0.6912 (+3.4 %; the paper's RANS +8.3 %), N'v -0.2454
+// (+17.5 %; RANS 16.4 %), N'vdot +0.0796 (-27.1 %; RANS 20.9 %), Y'vdot -0.5190 against +0.0066
+// (-7963 %: the measured value is near zero at this speed, -0.1461 at 0.599 m/s; the strip theory's
+// shallow-water sway added mass has no 3-D relief; RANS +0.0016), sinkage' -3.31e-3 (+31.5 %, against
+// -4.833e-3), trim' +9.0e-5 (-93.9 %: by the bow as measured, +1.464e-3, a sixteenth of it; seed 001's
+// Trim* -1.464e-3 in our sign, + bow down; pmm_reference.hpp says why). Without the outer flow (same
+// session): Y'v -0.8387 (-17.2 %), N'v -0.2360 (+20.7 %), N'vdot +0.0776 (-28.9 %), Y'vdot -0.4952
+// (-7603 %), sinkage' -1.02e-4 (+97.9 %), trim' -0.0164 (-1223 %, the planes' long waves lifting the
+// bow). At test C's speed (0.599 m/s, the cheap numerics of test_pmm_trends_dtc) the planes gave Y'v
+// -0.845 against -0.2186 without the outer flow: the measured derivative triples from 0.599 to 0.872
+// m/s at h/T 1.2; so the agreement at D is not a validation. Until this session the section 4.1 form
+// was compared (Y'v -0.0343, +95.2 %; the loads the same, the figures L / T = 24.44 times smaller); the
+// guards below are the errors above plus ~5 points (Y'vdot: ~1 % of its size).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -57,8 +59,8 @@ TEST(PmmDtc, TestDErrorsDoNotGrow) {
     const char* key;
     double measured, committed_error;  // |error| of the committed method, per cent, with the margin above
   };
-  const Figure figures[] = {{"Yv", *d->yv, 22},       {"Nv", *d->nv, 26},           {"Yvdot", *d->yvdot, 7700},
-                            {"Nvdot", *d->nvdot, 34}, {"sinkage", *d->sinkage, 103}, {"trim", *d->trim, 1228}};
+  const Figure figures[] = {{"Yv", *d->yv, 9},        {"Nv", *d->nv, 23},          {"Yvdot", *d->yvdot, 8050},
+                            {"Nvdot", *d->nvdot, 32}, {"sinkage", *d->sinkage, 37}, {"trim", *d->trim, 99}};
   for (const auto& f : figures) {
     const double v = p[f.key].get<double>(), err = 100 * (v - f.measured) / std::abs(f.measured);
     std::printf("test D %-8s computed %+.5g measured %+.5g error %+.1f %%\n", f.key, v, f.measured, err);

@@ -50,34 +50,31 @@ TEST(PmmTrendsDtc, FiguresFallAsTheWaterDeepens) {
   for (const auto& [key, label] : pmmMatrixFigures())
     std::printf("%-8s h/T 1.2 %+.5g  1.5 %+.5g  3 %+.5g  10 %+.5g\n", key.c_str(), v[key][0], v[key][1], v[key][2], v[key][3]);
 
-  // Committed values (2026-12-14, these numerics, with the body pressure's quadratic term and the
-  // deforming sections' d V_n / dt in phi_t: solver/section/README.md, "Squat"), h/T 1.2, 1.5, 3, 10,
-  // the derivatives in seed 001's tables' form (over 0.5 rho u L T, analysis/pmm.hpp), measured again
-  // 2026-12-14 (eighth session). The values held before were of the mesh's waterline length 4.056 m,
-  // not rescaled when pmm.lpp = 3.984 m came in (the 10 % band hid the (4.056 / 3.984)^k = 1.8-7.4 %);
-  // the figures below in this comment are in that older L^2 form.
-  // Before those (linear -rho phi_t with the rate left out): Yv -0.033434, -0.01582, -0.0063018,
-  // -0.0045538; Yvdot -0.018902, -0.012824, -0.0069223, -0.0055221; Nv -0.011577, -0.0076627,
-  // -0.0041473, -0.0033626; Nvdot +0.0027461, +0.0011313, +0.0001372, -4.9851e-05; sinkage +0.0013647,
-  // +0.0012044, +0.00084758, +0.00047059; trim -0.018121, -0.016451, -0.012492, -0.0086484. With the
-  // quadratic term alone: Nv -0.0086, -0.0039, +0.00019, +0.0011; sinkage +0.00096, +0.00099, +0.00070,
-  // +0.00033 (the cross term of the steady deformation flow and the sway flow in |u|^2 is linear in
-  // the sway: Yv and Nv move at every depth).
+  // Committed values (2026-12-14, eighth session, these numerics), h/T 1.2, 1.5, 3, 10: with the
+  // body pressure's quadratic term, the deforming sections' d V_n / dt in phi_t (solver/section/README.md,
+  // "Squat") and the shallow-water outer flow matched to the planes (numerics.shallow_water_outer,
+  // solver/ship/shallow_outer.hpp), the derivatives in seed 001's tables' form (over 0.5 rho u L T,
+  // analysis/pmm.hpp). Without the outer flow (same session): Yv -0.85067, -0.35947, -0.08367,
+  // -0.035225; Yvdot -0.47698, -0.32298, -0.1762, -0.14197; Nv -0.22225, -0.1011, +0.0047631, +0.02784;
+  // Nvdot +0.07289, +0.028131, +0.0025685, -0.0015933; sinkage +6.3992e-05, +0.0003391, +0.00027828,
+  // -3.1043e-05; trim -0.01785, -0.016063, -0.012134, -0.0083148 (the planes' long waves lifting the bow).
+  // (The values held before this session were of the 4.056 m waterline length, not rescaled when
+  // pmm.lpp = 3.984 m came in: the 10 % band hid the (4.056 / 3.984)^k = 1.8-7.4 %.)
   const std::map<std::string, std::vector<double>> committed = {
-      {"Yv", {-0.85067, -0.35947, -0.08367, -0.035225}},
-      {"Yvdot", {-0.47698, -0.32298, -0.1762, -0.14197}},
-      {"Nv", {-0.22225, -0.1011, +0.0047631, +0.02784}},
-      {"Nvdot", {+0.07289, +0.028131, +0.0025685, -0.0015933}},
-      {"sinkage", {+6.3992e-05, +0.0003391, +0.00027828, -3.1043e-05}},
-      {"trim", {-0.01785, -0.016063, -0.012134, -0.0083148}}};
-  // Magnitudes fall from each depth to the next deeper one (seed 001): Yv, Yvdot, Nvdot and trim at
-  // every step; Nv and sinkage NOT at one step each, which is left out of the trend check and held by
-  // the values: Nv changes sign between h/T 1.5 and 3 (|N'v| 0.0048 at h/T 3 against 0.028 at 10),
-  // and sinkage' at h/T 1.2 (+6.4e-5) is smaller than at 1.5 (+3.4e-4). The sign of sinkage and trim
-  // is not the paper's: the planes lift the ship a little (sinkage' > 0, the paper's Zvm* < 0) at
-  // h/T 1.2-3 and trim it by the stern (trim' < 0; the paper's RANS by the bow) at every depth;
-  // N'vdot changes sign at h/T 10 (the paper gives no value there). The values guard those.
-  const std::set<std::pair<std::string, int>> not_falling = {{"Nv", 2}, {"sinkage", 0}};
+      {"Yv", {-0.70693, -0.30496, -0.07892, -0.03608}},
+      {"Yvdot", {-0.50061, -0.32848, -0.17644, -0.14196}},
+      {"Nv", {-0.2318, -0.10384, +0.0043539, +0.027727}},
+      {"Nvdot", {+0.074971, +0.028179, +0.0024633, -0.0016263}},
+      {"sinkage", {-0.0031453, -0.0021367, -0.00088342, -0.00038204}},
+      {"trim", {-0.0013935, -0.0013919, -0.0018854, -0.0027411}}};
+  // Magnitudes fall from each depth to the next deeper one (seed 001): Yv, Yvdot, Nvdot and sinkage at
+  // every step; Nv and trim NOT, which is left out of the trend check and held by the values: Nv changes
+  // sign between h/T 1.5 and 3 (|N'v| 0.0044 at h/T 3 against 0.028 at 10), and trim' is flat from 1.2
+  // to 1.5 (-1.39e-3 both) and grows to -2.7e-3 at 10, by the stern (the paper's RANS: by the bow,
+  // falling). Sinkage has the paper's sign and trend (its RANS: -4.86e-3, -3.01e-3, -1.14e-3, -0.49e-3
+  // against -3.15e-3, -2.14e-3, -0.88e-3, -0.38e-3 here); N'vdot changes sign at h/T 10 (the paper gives
+  // no value there). The values guard those.
+  const std::set<std::pair<std::string, int>> not_falling = {{"Nv", 2}, {"trim", 0}, {"trim", 1}, {"trim", 2}};
   for (const char* key : {"Yv", "Yvdot", "Nv", "Nvdot", "sinkage", "trim"})
     for (int i = 0; i < 3; ++i) {
       if (not_falling.contains({key, i})) continue;
