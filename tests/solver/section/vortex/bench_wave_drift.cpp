@@ -27,6 +27,7 @@
 #include "solver/analysis/harmonic.hpp"
 #include "solver/analysis/csv.hpp"
 #include "solver/section/shapes2d.hpp"
+#include "solver/section/vortex/semicircle_run.hpp"
 #include "solver/section/station_model.hpp"
 #include "solver/section/vortex/station_vortices.hpp"
 #include "solver/section/vortex/wall_sheets.hpp"
@@ -97,69 +98,31 @@ std::array<Vec3d, 7> earthCorrection(const SectionFlow& flow, const vortex::Stat
 }
 }  // namespace
 
-// A semicircle (radius 0.2 m, centre on the calm surface) in calm water, sway held, heaving z = a sin(w t)
-// and rolling about its centre theta = b sin(w t) (roll rate in phase with the heave velocity). The roll of
-// a circle about its centre moves no fluid and the heave flow is symmetric, so the attached flow's mean
-// sway force is zero; the body-frame vortex-force load carries the cross term of the roll's wall velocity
-// with the heave's slip, -rho int (U V_t) n_y ds (U the outer slip, V_t = Omega R), which has a mean.
-// Prints the window mean (the last `periods` / 2 periods) of the station's sway load and of the earth-frame one.
+// The semicircle of test/semicircle_run.hpp with the flow station's population control: prints the window mean
+// (the last `periods` / 2 periods) of the station's sway load and of the earth-frame one, part by part.
 int semicircle(double period, double a, double b, int periods, int panels, int per, unsigned long seed) {
-  const Contour body = circleSection(0.2, 0.0);
-  waves::SectionWaveSpec s = waves::test::ntnuSpec(period, 0.024);
-  s.centre_of_gravity = cplx(0, 0);
-  s.body_panels = panels, s.steps_per_period = per;
-  waves::SectionWaveResult r;
-  waves::WaveTank tank = waves::waveTank(body, s, r);
-  tank.flow.patch->amplitude = 0;
-  const double dt = tank.dt, w = 2 * std::numbers::pi / period, corner = vortex::StationVortices::kDefaultSheetCornerDeg * std::numbers::pi / 180;
-  std::shared_ptr<vortex::StationVortices> vort;
-  {
-    const SectionFlow probe(&body, tank.flow);
-    const Domain& d = probe.domain();
-    double len = 0;
-    for (std::size_t k = 0; k + 1 < d.body.size(); ++k) len += std::abs(d.z[d.body[k + 1]] - d.z[d.body[k]]);
-    vort = std::make_shared<vortex::StationVortices>(s.nu, std::max(len / static_cast<double>(d.body.size() - 1), std::sqrt(2 * s.nu * dt)), s.rho, seed);
-    vort->setCentre(vortex::wettedCentroid(body));
-    vort->setMerging(6, 1, 5);
-    vort->setFieldTolerance(1e-6);
-    vort->setWallLayer(vortex::WallLayer::Sheets, vortex::StationVortices::kDefaultSheetThicknessWalks * std::sqrt(2 * s.nu * dt), corner,
-                       vortex::StationVortices::kDefaultSheetSplit);
-    vort->setEarthFrameWall(std::getenv("EARTH") && std::atoi(std::getenv("EARTH")) != 0);
-  }
-  const SectionFlow flow(&body, tank.flow, vort);
-  Eigen::VectorXd eta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(flow.surfaceSize())), phi = eta;
-  auto motion = [&](double t) {
-    Kinematics k;
-    k.x = Vec3d(0, a * std::sin(w * t), b * std::sin(w * t));
-    k.v = Vec3d(0, a * w * std::cos(w * t), b * w * std::cos(w * t));
-    return k;
-  };
-  const int steps = periods * per;
+  section::test::SemicircleSpec c;
+  c.period = period, c.heave = a, c.roll = b, c.periods = periods, c.panels = panels, c.steps_per_period = per, c.seed = seed;
+  c.merging = true;
+  c.earth_wall = std::getenv("EARTH") && std::atoi(std::getenv("EARTH")) != 0;
   Vec3d body_mean = Vec3d::Zero(), earth_mean = Vec3d::Zero(), parts[5] = {Vec3d::Zero(), Vec3d::Zero(), Vec3d::Zero(), Vec3d::Zero(), Vec3d::Zero()};
   int nw = 0;
   double vfm = 0, ewall = 0, elayer = 0, eimg = 0;
-  for (int n = 0; n < steps; ++n) {
-    const double t = n * dt;
-    StepMotion m;
-    m.start = motion(t), m.end = motion(t + dt), m.dt = dt;
-    stepSurfaceRk4(flow, t, dt, eta, phi, [&](double f) { return Vec3d(m.at(f).v); });
-    vort->step(flow, phi, m.end.v, &body, dt);
-    if (tank.flow.smooth_every > 0 && (n + 1) % tank.flow.smooth_every == 0) flow.smooth(eta, phi);
-    if (n >= steps / 2 && vort->hasVortexLoad()) {
-      const Vec3d station = flow.surfaceRest(t + dt, eta, phi) + vort->vortexLoad();
-      const auto c = earthCorrection(flow, *vort, phi, m.end.v, s.rho, 3.0 * vort->core(), corner);
-      vfm += vort->vortexLoadForce()(0), ewall += vort->vortexLoadEarthWall()(0), elayer += vort->vortexLoadEarthWallLayer()(0), eimg += c[6](0);
-      body_mean += station, earth_mean += station + c[0] + c[1] + c[2] + c[3];
-      for (int i = 0; i < 5; ++i) parts[i] += c[i];
-      ++nw;
-    }
-  }
+  const double rho = section::test::runSemicircle(c, [&](const section::test::SemicircleSample& x) {
+    const Vec3d station = x.stationLoad();
+    const auto corr = earthCorrection(x.flow, x.vortices, x.phi, x.body_velocity, x.rho, 3.0 * x.vortices.core(), x.corner);
+    vfm += x.vortices.vortexLoadForce()(0), ewall += x.vortices.vortexLoadEarthWall()(0), elayer += x.vortices.vortexLoadEarthWallLayer()(0);
+    eimg += corr[6](0);
+    body_mean += station, earth_mean += station + corr[0] + corr[1] + corr[2] + corr[3];
+    for (int i = 0; i < 5; ++i) parts[i] += corr[i];
+    ++nw;
+  });
   fmt::print("semicircle R 0.2 m, T {} s, heave {} m, roll {} rad in phase, {} periods (last {} averaged), {} panels, {} steps/T, seed {}\n",
              period, a, b, periods, periods - periods / 2, panels, per, seed);
   fmt::print("  mean sway: station ({} frame wall) {:+.4g} N/m, station + the full earth-frame correction {:+.4g} N/m (corrections: blobs {:+.4g}, sheets {:+.4g}, wall {:+.4g}, wall slip {:+.4g}); "
              "the sheets' own vortex force {:+.4g}; the vortex force {:+.4g}; scale rho Omega R V R / 2 = {:.4g} N/m\n",
-             vort->earthFrameWall() ? "earth" : "body", body_mean(0) / nw, earth_mean(0) / nw, parts[0](0) / nw, parts[1](0) / nw, parts[2](0) / nw, parts[3](0) / nw, parts[4](0) / nw, vfm / nw,
-             s.rho * b * w * 0.2 * a * w * 0.2 / 2);
+             c.earth_wall ? "earth" : "body", body_mean(0) / nw, earth_mean(0) / nw, parts[0](0) / nw, parts[1](0) / nw, parts[2](0) / nw, parts[3](0) / nw, parts[4](0) / nw, vfm / nw,
+             section::test::semicircleScale(c, rho));
   fmt::print("  the earth-frame wall term {:+.4g} N/m (in the station's load with EARTH=1); its variant with the elements' own slip {:+.4g} N/m, with the potential less the images {:+.4g} N/m\n", ewall / nw,
              elayer / nw, eimg / nw);
   return 0;

@@ -7,10 +7,7 @@
 #include <memory>
 #include <numbers>
 
-#include "solver/section/shapes2d.hpp"
-#include "solver/section/station_model.hpp"
-#include "solver/section/vortex/station_vortices.hpp"
-#include "solver/waves/ntnu_waves.hpp"
+#include "solver/section/vortex/semicircle_run.hpp"
 
 using namespace ssfsrvm;
 using namespace ssfsrvm::section;
@@ -20,62 +17,20 @@ struct SemicircleRun {
   double mean_sway = 0, scale = 0, earth_wall = 0;
 };
 
-// A semicircle (R 0.2 m, centre on the calm surface) in calm water, sway held, heaving z = a sin(w t) and
-// rolling about its centre theta = b sin(w t), with sheets at the station defaults (4 walk lengths, 60-degree
-// corners, split 8). The roll of a circle about its centre moves no potential flow and the heave flow is
-// symmetric about the centreline, so the attached flow's mean sway force is zero (to the layer's O(delta / R)).
-// Mean over the second half of the run of the station's sway load (surfaceRest + vortexLoad).
+// Mean over the second half of the run (test/semicircle_run.hpp) of the station's sway load (surfaceRest +
+// vortexLoad) and of the earth-frame wall term.
 SemicircleRun semicircle(bool earth_wall, int panels, int per, int periods, std::uint64_t seed) {
-  const double period = 1.21, a = 0.01, b = 0.1, R = 0.2;
-  const Contour body = circleSection(R, 0.0);
-  waves::SectionWaveSpec s = waves::test::ntnuSpec(period, 0.024);
-  s.centre_of_gravity = cplx(0, 0);
-  s.body_panels = panels, s.steps_per_period = per;
-  waves::SectionWaveResult r;
-  waves::WaveTank tank = waves::waveTank(body, s, r);
-  tank.flow.patch->amplitude = 0;
-  const double dt = tank.dt, w = 2 * std::numbers::pi / period;
-  std::shared_ptr<vortex::StationVortices> vort;
-  {
-    const SectionFlow probe(&body, tank.flow);
-    const Domain& d = probe.domain();
-    double len = 0;
-    for (std::size_t k = 0; k + 1 < d.body.size(); ++k) len += std::abs(d.z[d.body[k + 1]] - d.z[d.body[k]]);
-    vort = std::make_shared<vortex::StationVortices>(s.nu, std::max(len / static_cast<double>(d.body.size() - 1), std::sqrt(2 * s.nu * dt)),
-                                                     s.rho, seed);
-    vort->setCentre(vortex::wettedCentroid(body));
-    vort->setFieldTolerance(1e-6);
-    vort->setWallLayer(vortex::WallLayer::Sheets, vortex::StationVortices::kDefaultSheetThicknessWalks * std::sqrt(2 * s.nu * dt),
-                       vortex::StationVortices::kDefaultSheetCornerDeg * std::numbers::pi / 180, vortex::StationVortices::kDefaultSheetSplit);
-    vort->setEarthFrameWall(earth_wall);
-  }
-  const SectionFlow flow(&body, tank.flow, vort);
-  Eigen::VectorXd eta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(flow.surfaceSize())), phi = eta;
-  auto motion = [&](double t) {
-    Kinematics k;
-    k.x = Vec3d(0, a * std::sin(w * t), b * std::sin(w * t));
-    k.v = Vec3d(0, a * w * std::cos(w * t), b * w * std::cos(w * t));
-    return k;
-  };
-  const int steps = periods * per;
+  test::SemicircleSpec c;
+  c.earth_wall = earth_wall, c.panels = panels, c.steps_per_period = per, c.periods = periods, c.seed = seed;
   SemicircleRun out;
   int n_mean = 0;
-  for (int n = 0; n < steps; ++n) {
-    const double t = n * dt;
-    StepMotion m;
-    m.start = motion(t), m.end = motion(t + dt), m.dt = dt;
-    stepSurfaceRk4(flow, t, dt, eta, phi, [&](double f) { return Vec3d(m.at(f).v); });
-    vort->step(flow, phi, m.end.v, &body, dt);
-    if (tank.flow.smooth_every > 0 && (n + 1) % tank.flow.smooth_every == 0) flow.smooth(eta, phi);
-    if (n >= steps / 2 && vort->hasVortexLoad()) {
-      out.mean_sway += (flow.surfaceRest(t + dt, eta, phi) + vort->vortexLoad())(0);
-      out.earth_wall += vort->vortexLoadEarthWall()(0);
-      ++n_mean;
-    }
-  }
+  const double rho = test::runSemicircle(c, [&](const test::SemicircleSample& x) {
+    out.mean_sway += x.stationLoad()(0);
+    out.earth_wall += x.vortices.vortexLoadEarthWall()(0);
+    ++n_mean;
+  });
   out.mean_sway /= n_mean, out.earth_wall /= n_mean;
-  // The body-frame cross term's size, rho (Omega_a R) (V_a R) / 2 (solver/section/README.md).
-  out.scale = s.rho * b * w * R * a * w * R / 2;
+  out.scale = test::semicircleScale(c, rho);
   return out;
 }
 }  // namespace
