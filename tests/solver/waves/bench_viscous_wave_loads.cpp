@@ -21,6 +21,7 @@
 #include "solver/analysis/harmonic.hpp"
 #include "solver/section/station_model.hpp"
 #include "solver/section/vortex/station_vortices.hpp"
+#include "support/station_vortices_setup.hpp"
 
 using namespace ssfsrvm;
 using namespace ssfsrvm::section;
@@ -71,20 +72,10 @@ int main(int argc, char** argv) {
 
   // The flow station's viscous set-up (flow_station.cpp): core = mean wetted panel length (>= sqrt(2 nu dt)),
   // the counter-vortex at the wetted centroid, the default population control, field sums at 1e-6.
-  std::shared_ptr<vortex::StationVortices> vort;
-  {
-    const SectionFlow probe(&body, tank.flow);
-    const Domain& d = probe.domain();
-    double len = 0;
-    for (std::size_t k = 0; k + 1 < d.body.size(); ++k) len += std::abs(d.z[d.body[k + 1]] - d.z[d.body[k]]);
-    const double core = std::max(len / static_cast<double>(d.body.size() - 1), std::sqrt(2 * s.nu * dt));
-    vort = std::make_shared<vortex::StationVortices>(s.nu, core, s.rho, seed);
-    vort->setCentre(vortex::wettedCentroid(body));
-    vort->setMerging(6, 1, 5);
-    vort->setFieldTolerance(1e-6);
-    vort->setSurfaceBand(band);
-    vort->setCreationOffset(offset);
-  }
+  const auto vort = section::test::stationVortices(body, tank.flow, s.nu, s.rho, dt, seed);
+  vort->setMerging(6, 1, 5);
+  vort->setSurfaceBand(band);
+  vort->setCreationOffset(offset);
   const SectionFlow flow(&body, tank.flow, viscous ? vort : nullptr);
   Eigen::VectorXd eta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(flow.surfaceSize())), phi = eta;
 

@@ -175,23 +175,13 @@ int main(int argc, char** argv) {
 
   // The flow station's viscous set-up (flow_station.cpp) with sheets: core = mean wetted panel length
   // (>= sqrt(2 nu dt)), the counter-vortex at the wetted centroid, the default population, field sums at 1e-6.
-  std::shared_ptr<vortex::StationVortices> vort;
   const double corner = vortex::StationVortices::kDefaultSheetCornerDeg * std::numbers::pi / 180, band = 3.0;
-  {
-    const SectionFlow probe(&body, tank.flow);
-    const Domain& d = probe.domain();
-    double len = 0;
-    for (std::size_t k = 0; k + 1 < d.body.size(); ++k) len += std::abs(d.z[d.body[k + 1]] - d.z[d.body[k]]);
-    const double core = std::max(len / static_cast<double>(d.body.size() - 1), std::sqrt(2 * s.nu * dt));
-    vort = std::make_shared<vortex::StationVortices>(s.nu, core, s.rho, seed);
-    vort->setCentre(vortex::wettedCentroid(body));
-    vort->setMerging(6, 1, 5);
-    vort->setFieldTolerance(1e-6);
-    vort->setSurfaceBand(band);
-    vort->setWallLayer(vortex::WallLayer::Sheets, vortex::StationVortices::kDefaultSheetThicknessWalks * std::sqrt(2 * s.nu * dt),
-                       corner, vortex::StationVortices::kDefaultSheetSplit);
-    vort->setEarthFrameWall(!body_frame);
-  }
+  const auto vort = section::test::stationVortices(body, tank.flow, s.nu, s.rho, dt, seed);
+  vort->setMerging(6, 1, 5);
+  vort->setSurfaceBand(band);
+  vort->setWallLayer(vortex::WallLayer::Sheets, vortex::StationVortices::kDefaultSheetThicknessWalks * std::sqrt(2 * s.nu * dt), corner,
+                     vortex::StationVortices::kDefaultSheetSplit);
+  vort->setEarthFrameWall(!body_frame);
   const SectionFlow flow(&body, tank.flow, vort);
   Eigen::VectorXd eta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(flow.surfaceSize())), phi = eta;
 

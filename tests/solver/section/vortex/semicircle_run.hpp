@@ -17,6 +17,7 @@
 #include "solver/section/station_model.hpp"
 #include "solver/section/vortex/station_vortices.hpp"
 #include "solver/waves/ntnu_waves.hpp"
+#include "support/station_vortices_setup.hpp"
 
 namespace ssfsrvm::section::test {
 
@@ -57,21 +58,11 @@ inline double runSemicircle(const SemicircleSpec& c, const std::function<void(co
   tank.flow.patch->amplitude = 0;
   const double dt = tank.dt, w = 2 * std::numbers::pi / c.period;
   const double corner = vortex::StationVortices::kDefaultSheetCornerDeg * std::numbers::pi / 180;
-  std::shared_ptr<vortex::StationVortices> vort;
-  {
-    const SectionFlow probe(&body, tank.flow);
-    const Domain& d = probe.domain();
-    double len = 0;
-    for (std::size_t k = 0; k + 1 < d.body.size(); ++k) len += std::abs(d.z[d.body[k + 1]] - d.z[d.body[k]]);
-    vort = std::make_shared<vortex::StationVortices>(s.nu, std::max(len / static_cast<double>(d.body.size() - 1), std::sqrt(2 * s.nu * dt)),
-                                                     s.rho, c.seed);
-    vort->setCentre(vortex::wettedCentroid(body));
-    if (c.merging) vort->setMerging(6, 1, 5);
-    vort->setFieldTolerance(1e-6);
-    vort->setWallLayer(vortex::WallLayer::Sheets, vortex::StationVortices::kDefaultSheetThicknessWalks * std::sqrt(2 * s.nu * dt), corner,
-                       vortex::StationVortices::kDefaultSheetSplit);
-    vort->setEarthFrameWall(c.earth_wall);
-  }
+  const auto vort = stationVortices(body, tank.flow, s.nu, s.rho, dt, c.seed);
+  if (c.merging) vort->setMerging(6, 1, 5);
+  vort->setWallLayer(vortex::WallLayer::Sheets, vortex::StationVortices::kDefaultSheetThicknessWalks * std::sqrt(2 * s.nu * dt), corner,
+                     vortex::StationVortices::kDefaultSheetSplit);
+  vort->setEarthFrameWall(c.earth_wall);
   const SectionFlow flow(&body, tank.flow, vort);
   Eigen::VectorXd eta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(flow.surfaceSize())), phi = eta;
   auto motion = [&](double t) {
