@@ -16,7 +16,9 @@
 // (-7603 %), sinkage' -1.02e-4 (+97.9 %), trim' -0.0164 (-1223 %, the planes' long waves lifting the
 // bow). At test C's speed (0.599 m/s, the cheap numerics of test_pmm_trends_dtc) the planes gave Y'v
 // -0.845 against -0.2186 without the outer flow: the measured derivative triples from 0.599 to 0.872
-// m/s at h/T 1.2; so the agreement at D is not a validation. Until this session the section 4.1 form
+// m/s at h/T 1.2; so the agreement at D is not a validation. With the layer's finite-depth modes added to
+// Tuck's flow (2026-12-15, ninth session; shallow_outer.hpp) every figure is the same to the printed digit
+// but trim' +7.26e-5 (-95.0 %): at h/T 1.2 the modes are O((k h)^2). Until this session the section 4.1 form
 // was compared (Y'v -0.0343, +95.2 %; the loads the same, the figures L / T = 24.44 times smaller); the
 // guards below are the errors above plus ~5 points (Y'vdot: ~1 % of its size).
 #include <gtest/gtest.h>

@@ -60,19 +60,25 @@ TEST(PmmTrendsDtc, FiguresFallAsTheWaterDeepens) {
   // -3.1043e-05; trim -0.01785, -0.016063, -0.012134, -0.0083148 (the planes' long waves lifting the bow).
   // (The values held before this session were of the 4.056 m waterline length, not rescaled when
   // pmm.lpp = 3.984 m came in: the 10 % band hid the (4.056 / 3.984)^k = 1.8-7.4 %.)
+  // With the layer's finite-depth modes added to Tuck's depth-averaged flow (2026-12-15, ninth session;
+  // shallow_outer.hpp; Tuck's alone, the eighth session's, in brackets where they differ): sinkage
+  // -0.0031471, -0.0021391, -0.00088621, -0.00035709 (-0.00038204 at h/T 10); trim -0.001413, -0.0014203,
+  // -0.0019532, -0.0029454 (-0.0013935, -0.0013919, -0.0018854, -0.0027411); the derivatives within 0.7 %.
+  // At h/T 10 (h / L 0.41, where Tuck's flow does not hold) the modes take 7 % off the sinkage and add 7 %
+  // to the trim: away from the paper's RANS (-0.49e-3, -0.79e-3): the planes' own deep-water error dominates.
   const std::map<std::string, std::vector<double>> committed = {
-      {"Yv", {-0.70693, -0.30496, -0.07892, -0.03608}},
-      {"Yvdot", {-0.50061, -0.32848, -0.17644, -0.14196}},
-      {"Nv", {-0.2318, -0.10384, +0.0043539, +0.027727}},
-      {"Nvdot", {+0.074971, +0.028179, +0.0024633, -0.0016263}},
-      {"sinkage", {-0.0031453, -0.0021367, -0.00088342, -0.00038204}},
-      {"trim", {-0.0013935, -0.0013919, -0.0018854, -0.0027411}}};
+      {"Yv", {-0.70711, -0.30505, -0.079013, -0.036335}},
+      {"Yvdot", {-0.50057, -0.32849, -0.17645, -0.14194}},
+      {"Nv", {-0.23179, -0.10384, +0.0043838, +0.02788}},
+      {"Nvdot", {+0.074972, +0.028191, +0.0024774, -0.0016298}},
+      {"sinkage", {-0.0031471, -0.0021391, -0.00088621, -0.00035709}},
+      {"trim", {-0.001413, -0.0014203, -0.0019532, -0.0029454}}};
   // Magnitudes fall from each depth to the next deeper one (seed 001): Yv, Yvdot, Nvdot and sinkage at
   // every step; Nv and trim NOT, which is left out of the trend check and held by the values: Nv changes
   // sign between h/T 1.5 and 3 (|N'v| 0.0044 at h/T 3 against 0.028 at 10), and trim' is flat from 1.2
-  // to 1.5 (-1.39e-3 both) and grows to -2.7e-3 at 10, by the stern (the paper's RANS: by the bow,
+  // to 1.5 (-1.41e-3 / -1.42e-3) and grows to -2.9e-3 at 10, by the stern (the paper's RANS: by the bow,
   // falling). Sinkage has the paper's sign and trend (its RANS: -4.86e-3, -3.01e-3, -1.14e-3, -0.49e-3
-  // against -3.15e-3, -2.14e-3, -0.88e-3, -0.38e-3 here); N'vdot changes sign at h/T 10 (the paper gives
+  // against -3.15e-3, -2.14e-3, -0.89e-3, -0.36e-3 here); N'vdot changes sign at h/T 10 (the paper gives
   // no value there). The values guard those.
   const std::set<std::pair<std::string, int>> not_falling = {{"Nv", 2}, {"trim", 0}, {"trim", 1}, {"trim", 2}};
   for (const char* key : {"Yv", "Yvdot", "Nv", "Nvdot", "sinkage", "trim"})

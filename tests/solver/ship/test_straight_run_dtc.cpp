@@ -74,7 +74,9 @@ TEST(StraightRunDtc, C1AndC2ErrorsDoNotGrow) {
   // Those were without the outer flow; with it (2026-12-14, eighth session): C1 sinkage +1.346 mm, trim
   // -1.045 mm/m (+85.1 %, -1312 %: the sinkage is worse, C1's 0.7 mm being of the size of the +-0.6 mm the
   // planes' births swing it by; Tuck's F^2 scaling from C2 would give 0.9 mm); C2 +6.842 mm, -1.517 mm/m
-  // (+2.6 %, -81.5 %): both now by the bow. Guards at these plus a margin.
+  // (+2.6 %, -81.5 %): both now by the bow. With the layer's finite-depth modes added to Tuck's flow
+  // (2026-12-15, ninth session; shallow_outer.hpp): C1 +1.345 mm, -1.045 mm/m (the same); C2 +6.852 mm,
+  // -1.480 mm/m (+2.8 %, -77.1 %): at h/T 2 the modes are a small part. Guards at these plus a margin.
   for (const Committed& k : {Committed{"C1", 32.0, 90, 1320}, Committed{"C2", 20.0, 8, 87}}) {
     ShipCase c;
     ParamTable t;
