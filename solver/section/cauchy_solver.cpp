@@ -18,50 +18,78 @@ namespace {
 // node and 1 / dz once per element (ws), as the assembly is most of a fresh solver's cost
 // (bench/section/bench_boundary_solve).
 struct RowWork {
-  std::vector<double> inv_re, inv_im, lr, r2, ay, ax, ang;
+  std::vector<double> inv_re, inv_im, lr, r2, ay, ax, ang, ux, uy, xr, xi, yr, yi;
 };
 
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define SSFSRVM_CAUCHY_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define SSFSRVM_CAUCHY_CLONES
+#endif
+
+// The two coefficients of the elements a -> a + 1, a < ne: x (of f_a) and y (of f_b), from the nodes'
+// u = z - z0 (ux, uy), ln|u|^2 (lr), the elements' angles and 1 / dz. A plain loop the clones
+// vectorise, without FMA contraction: the bits of the scalar loop it replaced, on every machine.
+SSFSRVM_CAUCHY_CLONES __attribute__((optimize("fp-contract=off"))) void elementTerms(std::size_t ne, const double* __restrict ux, const double* __restrict uy,
+                                        const double* __restrict lr, const double* __restrict ang,
+                                        const double* __restrict inv_re, const double* __restrict inv_im,
+                                        double* __restrict xr, double* __restrict xi, double* __restrict yr,
+                                        double* __restrict yi) {
+#pragma omp simd
+  for (std::size_t a = 0; a < ne; ++a) {
+    const double ax = ux[a], ay = uy[a], bx = ux[a + 1], by = uy[a + 1];
+    // L = ln|u_b / u_a| + i arg(u_b conj(u_a))
+    const double lre = 0.5 * (lr[a + 1] - lr[a]);
+    const double lim = ang[a];
+    const double dr = inv_re[a], di = inv_im[a];
+    // u_b / dz and u_a / dz
+    const double pbr = bx * dr - by * di, pbi = bx * di + by * dr;
+    const double par = ax * dr - ay * di, pai = ax * di + ay * dr;
+    xr[a] = lre * pbr - lim * pbi - 1.0, xi[a] = lre * pbi + lim * pbr;
+    yr[a] = 1.0 - (lre * par - lim * pai), yi[a] = -(lre * pai + lim * par);
+  }
+}
+
 // The elements a -> a + 1 of the polyline z[0 .. n) (and n - 1 -> 0 when closed) into row[0 .. n):
-// the point z0 is the node `self`, or off the polyline (self < 0: no singular element).
+// the point z0 is the node `self`, or off the polyline (self < 0: no singular element). Each node
+// gets its two elements' terms (the one ending and the one starting there), summed.
 void elementRow(const cplx* z, std::size_t n, bool closed, cplx z0, std::ptrdiff_t self, cplx* row, RowWork& ws) {
   const std::size_t ne = closed ? n : n - 1;
   const auto i = static_cast<std::size_t>(self);
-  std::fill(row, row + n, cplx(0));
   const double x0 = z0.real(), y0 = z0.imag();
   // ln|u_a|^2 at every node and the angle arg(u_b conj(u_a)) of every element, as whole arrays
-  // (fast/vector_math.hpp: the logs and atan2s were most of the assembly).
-  ws.lr.resize(n), ws.r2.resize(n), ws.ay.resize(n), ws.ax.resize(n), ws.ang.resize(n);
-  for (std::size_t a = 0; a < n; ++a) {
-    const double ux = z[a].real() - x0, uy = z[a].imag() - y0;
-    ws.r2[a] = self >= 0 && a == i ? 1.0 : ux * ux + uy * uy;
-  }
+  // (fast/vector_math.hpp: the logs and atan2s were most of the assembly). The closed polygon's
+  // last element n - 1 -> 0 through a copy of node 0 at n.
+  ws.lr.resize(n + 1), ws.r2.resize(n + 1), ws.ay.resize(n), ws.ax.resize(n), ws.ang.resize(n), ws.ux.resize(n + 1),
+      ws.uy.resize(n + 1), ws.xr.resize(n), ws.xi.resize(n), ws.yr.resize(n), ws.yi.resize(n);
+  double* __restrict ux = ws.ux.data();
+  double* __restrict uy = ws.uy.data();
+  for (std::size_t a = 0; a < n; ++a) ux[a] = z[a].real() - x0, uy[a] = z[a].imag() - y0;
+  ux[n] = ux[0], uy[n] = uy[0];
+  for (std::size_t a = 0; a < n; ++a) ws.r2[a] = ux[a] * ux[a] + uy[a] * uy[a];
+  if (self >= 0) ws.r2[i] = 1.0;
   for (std::size_t a = 0; a < ne; ++a) {
-    const std::size_t b = a + 1 == n ? 0 : a + 1;
-    const double ax = z[a].real() - x0, ay = z[a].imag() - y0, bx = z[b].real() - x0, by = z[b].imag() - y0;
+    const double ax = ux[a], ay = uy[a], bx = ux[a + 1], by = uy[a + 1];
     ws.ay[a] = by * ax - bx * ay, ws.ax[a] = bx * ax + by * ay;
   }
   fast::logs(ws.r2.data(), ws.lr.data(), n);
   fast::atan2s(ws.ay.data(), ws.ax.data(), ws.ang.data(), ne);
   if (self >= 0) ws.lr[i] = 0.0;
-  for (std::size_t a = 0; a < ne; ++a) {
-    const std::size_t b = a + 1 == n ? 0 : a + 1;
-    if (self >= 0 && a == i) {
-      row[b] += 1.0;
-    } else if (self >= 0 && b == i) {
-      row[a] -= 1.0;
-    } else {
-      const double ax = z[a].real() - x0, ay = z[a].imag() - y0, bx = z[b].real() - x0, by = z[b].imag() - y0;
-      // L = ln|u_b / u_a| + i arg(u_b conj(u_a))
-      const double lre = 0.5 * (ws.lr[b] - ws.lr[a]);
-      const double lim = ws.ang[a];
-      const double dr = ws.inv_re[a], di = ws.inv_im[a];
-      // u_b / dz and u_a / dz
-      const double pbr = bx * dr - by * di, pbi = bx * di + by * dr;
-      const double par = ax * dr - ay * di, pai = ax * di + ay * dr;
-      row[a] += cplx(lre * pbr - lim * pbi - 1.0, lre * pbi + lim * pbr);
-      row[b] += cplx(1.0 - (lre * par - lim * pai), -(lre * pai + lim * par));
-    }
+  ws.lr[n] = ws.lr[0];
+  elementTerms(ne, ux, uy, ws.lr.data(), ws.ang.data(), ws.inv_re.data(), ws.inv_im.data(), ws.xr.data(), ws.xi.data(),
+               ws.yr.data(), ws.yi.data());
+  if (self >= 0) {
+    // The two elements at z0: their L is singular, their principal-value parts are +-1 (the rest of
+    // the node's coefficient comes from the rigid mode).
+    if (i < ne) ws.xr[i] = 0.0, ws.xi[i] = 0.0, ws.yr[i] = 1.0, ws.yi[i] = 0.0;
+    const std::size_t before = i > 0 ? i - 1 : (closed ? n - 1 : n);
+    if (before < ne) ws.xr[before] = -1.0, ws.xi[before] = 0.0, ws.yr[before] = 0.0, ws.yi[before] = 0.0;
   }
+  // Node j: the element j - 1 -> j (y) and the element j -> j + 1 (x).
+  row[0] = cplx(ws.xr[0], ws.xi[0]);
+  if (closed) row[0] = cplx(ws.xr[0] + ws.yr[n - 1], ws.xi[0] + ws.yi[n - 1]);
+  for (std::size_t j = 1; j + 1 < n; ++j) row[j] = cplx(ws.yr[j - 1] + ws.xr[j], ws.yi[j - 1] + ws.xi[j]);
+  if (n > 1) row[n - 1] = closed ? cplx(ws.yr[n - 2] + ws.xr[n - 1], ws.yi[n - 2] + ws.xi[n - 1]) : cplx(ws.yr[n - 2], ws.yi[n - 2]);
 }
 
 void cauchyRow(const std::vector<cplx>& z, std::size_t i, std::vector<cplx>& row, RowWork& ws) {
@@ -107,12 +135,6 @@ bool fixedArc(const Domain& d, std::size_t& start, std::size_t& len) {
     if (onC(d.kind[(start + k) % n])) return false;
   return true;
 }
-
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define SSFSRVM_CAUCHY_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
-#define SSFSRVM_CAUCHY_CLONES
-#endif
 
 // The element treecode's points come in groups of at most kGroup; the kernels below run over a
 // whole group padded to kGroup (fixed trip counts the compiler vectorises: 4 AVX-512 vectors). 32 points: at
@@ -205,6 +227,42 @@ void scatterCoefficient(cplx c, int part, NodeKind k, Unknown&& unknown, Known&&
   if (unknownPsi(k)) unknown(true, cpsi);
   else known(true, cpsi);
 }
+}  // namespace
+
+namespace {
+// Where each node's phi and psi coefficients of a row go: t >= 0 the unknowns' row buffer at t,
+// t < 0 the known values' row buffer at -t - 1; on_c: a wall node, whose known psi also adds to the
+// wall constant's column c. Rows are filled contiguously (row-major), then stored column-major.
+struct RowTargets {
+  std::vector<int> phi, psi;
+  std::vector<unsigned char> on_c;
+  int c = -1;
+};
+
+// scatterCoefficient over a whole row: the same values and, per entry, the same additions in the same order.
+void scatterRow(const cplx* row, std::size_t n, int part, const RowTargets& t, double* __restrict u, double* __restrict kn) {
+  for (std::size_t j = 0; j < n; ++j) {
+    const double re = row[j].real(), im = row[j].imag();
+    const double cphi = part == 0 ? re : im;
+    const double cpsi = part == 0 ? -im : re;
+    const int tp = t.phi[j], ts = t.psi[j];
+    if (tp >= 0) u[tp] += cphi;
+    else kn[-tp - 1] = cphi;
+    if (ts >= 0) {
+      u[ts] += cpsi;
+    } else {
+      kn[-ts - 1] = cpsi;
+      if (t.on_c[j] && t.c >= 0) u[t.c] += cpsi;
+    }
+  }
+}
+// Rows are assembled into row-major matrices (a row's coefficients are contiguous writes), then
+// copied into the column-major ones. Stored row by row into the column-major matrix, every
+// coefficient was a write to another cache line of a matrix of megabytes. (Measured, 400 panels,
+// the sections interleaved with dense solvers as bench_boundary_solve --sequence runs them: tiles of
+// rows stored column by column, or kept per-thread row buffers, were slower than these temporaries,
+// by the page faults of the members' first touch on this machine.)
+using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 }  // namespace
 
 std::shared_ptr<const CauchySolver::FixedBlock> CauchySolver::fixedBlock(const Domain& d) {
@@ -360,6 +418,39 @@ SSFSRVM_CAUCHY_CLONES void skinnyKernel(const double* __restrict a, std::ptrdiff
   }
 }
 
+// The same with A in single precision (the preconditioner), the sums in double.
+SSFSRVM_CAUCHY_CLONES void skinnyKernelF(const float* __restrict a, std::ptrdiff_t n, std::ptrdiff_t m,
+                                         const double* __restrict x, std::ptrdiff_t c, double* __restrict y) {
+  for (std::ptrdiff_t i = 0; i < n * c; ++i) y[i] = 0;
+  std::ptrdiff_t j = 0;
+  for (; j + 4 <= m; j += 4) {
+    const float *a0 = a + j * n, *a1 = a0 + n, *a2 = a1 + n, *a3 = a2 + n;
+    for (std::ptrdiff_t k = 0; k < c; ++k) {
+      const double x0 = x[k * m + j], x1 = x[k * m + j + 1], x2 = x[k * m + j + 2], x3 = x[k * m + j + 3];
+      double* yk = y + k * n;
+#pragma omp simd
+      for (std::ptrdiff_t i = 0; i < n; ++i)
+        yk[i] += static_cast<double>(a0[i]) * x0 + static_cast<double>(a1[i]) * x1 + static_cast<double>(a2[i]) * x2 +
+                 static_cast<double>(a3[i]) * x3;
+    }
+  }
+  for (; j < m; ++j) {
+    const float* aj = a + j * n;
+    for (std::ptrdiff_t k = 0; k < c; ++k) {
+      const double xk = x[k * m + j];
+      double* yk = y + k * n;
+#pragma omp simd
+      for (std::ptrdiff_t i = 0; i < n; ++i) yk[i] += static_cast<double>(aj[i]) * xk;
+    }
+  }
+}
+
+Eigen::MatrixXd skinnyProduct(const Eigen::MatrixXf& a, const Eigen::MatrixXd& x) {
+  Eigen::MatrixXd y(a.rows(), x.cols());
+  skinnyKernelF(a.data(), a.rows(), a.cols(), x.data(), x.cols(), y.data());
+  return y;
+}
+
 Eigen::MatrixXd skinnyProduct(const Eigen::MatrixXd& a, const Eigen::MatrixXd& x) {
   Eigen::MatrixXd y(a.rows(), x.cols());
   skinnyKernel(a.data(), a.rows(), a.cols(), x.data(), x.cols(), y.data());
@@ -383,7 +474,7 @@ Eigen::MatrixXd CauchySolver::precondition(const Eigen::MatrixXd& v) const {
 }
 
 void CauchySolver::prepareAsReference() {
-  if (block_ && !ref_ && lu_s_.rows() > 0 && s_inv_.size() == 0) s_inv_ = lu_s_.inverse();
+  if (block_ && !ref_ && lu_s_.rows() > 0 && s_inv_.size() == 0) s_inv_ = lu_s_.inverse().cast<float>();
 }
 
 bool CauchySolver::schurIterate(const Eigen::MatrixXd& g, Eigen::MatrixXd& x, long& iterations, double* first) const {
@@ -536,9 +627,19 @@ void CauchySolver::index() {
 void CauchySolver::assembleDense() {
   const std::size_t n = d_.size();
   const int m = m_;
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, m);
-  b_phi_ = Eigen::MatrixXd::Zero(m, static_cast<Eigen::Index>(n));
-  b_psi_ = Eigen::MatrixXd::Zero(m, static_cast<Eigen::Index>(n));
+  const auto nk = static_cast<Eigen::Index>(known_.size());
+  RowMajor A = RowMajor::Zero(m, m), bk = RowMajor::Zero(m, nk);
+  RowTargets t;
+  t.phi.resize(n), t.psi.resize(n), t.on_c.resize(n), t.c = col_c_;
+  {
+    std::vector<int> kphi(n, -1), kpsi(n, -1);
+    for (std::size_t q = 0; q < known_.size(); ++q) (known_[q].second ? kpsi : kphi)[static_cast<std::size_t>(known_[q].first)] = static_cast<int>(q);
+    for (std::size_t j = 0; j < n; ++j) {
+      t.phi[j] = col_phi_[j] >= 0 ? col_phi_[j] : -kphi[j] - 1;
+      t.psi[j] = col_psi_[j] >= 0 ? col_psi_[j] : -kpsi[j] - 1;
+      t.on_c[j] = d_.kind[j] == NodeKind::Wall || d_.kind[j] == NodeKind::WallCorner;
+    }
+  }
   std::vector<cplx> row(n);
   RowWork ws;
   ws.inv_re.resize(n), ws.inv_im.resize(n);
@@ -557,25 +658,11 @@ void CauchySolver::assembleDense() {
         row[b] += 0.5 * (d_.z[b] - d_.z[a]);
       }
     }
-    for (std::size_t j = 0; j < n; ++j) {
-      // M f = (Mr + i Mi)(phi + i psi): real part Mr phi - Mi psi, imaginary part Mi phi + Mr psi.
-      const double cphi = eq_part_[e] == 0 ? row[j].real() : row[j].imag();
-      const double cpsi = eq_part_[e] == 0 ? -row[j].imag() : row[j].real();
-      if (col_phi_[j] >= 0) A(e, col_phi_[j]) += cphi;
-      else b_phi_(e, static_cast<Eigen::Index>(j)) = cphi;
-      const bool on_c = d_.kind[j] == NodeKind::Wall || d_.kind[j] == NodeKind::WallCorner;
-      if (col_psi_[j] >= 0) {
-        A(e, col_psi_[j]) += cpsi;
-      } else {
-        b_psi_(e, static_cast<Eigen::Index>(j)) = cpsi;  // walls: the known part added to C
-        if (on_c && col_c_ >= 0) A(e, col_c_) += cpsi;
-      }
-    }
+    // M f = (Mr + i Mi)(phi + i psi): real part Mr phi - Mi psi, imaginary part Mi phi + Mr psi; walls:
+    // the known part of psi added to C.
+    scatterRow(row.data(), n, eq_part_[e], t, A.row(e).data(), bk.row(e).data());
   }
-  b_known_.resize(m, static_cast<Eigen::Index>(known_.size()));
-  for (std::size_t k = 0; k < known_.size(); ++k)
-    b_known_.col(static_cast<Eigen::Index>(k)) = known_[k].second ? b_psi_.col(known_[k].first) : b_phi_.col(known_[k].first);
-  b_phi_.resize(0, 0), b_psi_.resize(0, 0);
+  b_known_ = bk;
   lu_.compute(A);
 }
 
@@ -599,31 +686,30 @@ bool CauchySolver::assembleWithBlock(std::shared_ptr<const FixedBlock> blk) {
   const auto nb = static_cast<Eigen::Index>(b_idx_.size());
   std::vector<int> kcol_phi(n, -1), kcol_psi(n, -1);
   for (std::size_t q = 0; q < known_.size(); ++q) (known_[q].second ? kcol_psi : kcol_phi)[static_cast<std::size_t>(known_[q].first)] = static_cast<int>(q);
-  b_known_ = Eigen::MatrixXd::Zero(m_, static_cast<Eigen::Index>(known_.size()));
-  a_fb_ = Eigen::MatrixXd::Zero(nf, nb), a_bb_ = Eigen::MatrixXd::Zero(nb, nb);
-  a_bf_ = Eigen::MatrixXd::Zero(nb, nf);
-  // The band's rows in full, as the dense path's.
+  const auto nk = static_cast<Eigen::Index>(known_.size());
+  RowMajor bk = RowMajor::Zero(m_, nk);
+  // The band's rows in full, as the dense path's: unknowns to [F | B] of the row buffer.
   {
+    RowTargets t;
+    t.phi.resize(n), t.psi.resize(n), t.on_c.resize(n), t.c = col_c_ >= 0 ? fpos[static_cast<std::size_t>(col_c_)] : -1;
+    auto target = [&](int u, int k) {
+      if (u < 0) return -k - 1;
+      return fpos[static_cast<std::size_t>(u)] >= 0 ? fpos[static_cast<std::size_t>(u)] : static_cast<int>(nf) + bpos[static_cast<std::size_t>(u)];
+    };
+    for (std::size_t j = 0; j < n; ++j) {
+      t.phi[j] = target(col_phi_[j], kcol_phi[j]), t.psi[j] = target(col_psi_[j], kcol_psi[j]);
+      t.on_c[j] = onC(d_.kind[j]);
+    }
     std::vector<cplx> row(n);
     RowWork ws;
     inverseSteps(d_.z, true, ws);
+    RowMajor ub = RowMajor::Zero(nb, nf + nb);
     for (Eigen::Index r = 0; r < nb; ++r) {
       const int e = b_idx_[static_cast<std::size_t>(r)];
       cauchyRow(d_.z, static_cast<std::size_t>(eq_node_[static_cast<std::size_t>(e)]), row, ws);
-      const int part = eq_part_[static_cast<std::size_t>(e)];
-      for (std::size_t j = 0; j < n; ++j)
-        scatterCoefficient(
-            row[j], part, d_.kind[j],
-            [&](bool psi, double c) {
-              const int u = psi ? col_psi_[j] : col_phi_[j];
-              if (fpos[static_cast<std::size_t>(u)] >= 0) a_bf_(r, fpos[static_cast<std::size_t>(u)]) += c;
-              else a_bb_(r, bpos[static_cast<std::size_t>(u)]) += c;
-            },
-            [&](bool psi, double c) {
-              b_known_(e, psi ? kcol_psi[j] : kcol_phi[j]) = c;
-              if (psi && onC(d_.kind[j]) && col_c_ >= 0) a_bf_(r, fpos[static_cast<std::size_t>(col_c_)]) += c;
-            });
+      scatterRow(row.data(), n, eq_part_[static_cast<std::size_t>(e)], t, ub.row(r).data(), bk.row(e).data());
     }
+    a_bf_ = ub.leftCols(nf), a_bb_ = ub.rightCols(nb);
   }
   // The fixed rows: the band's elements (from the arc's last node round to its first) and the
   // block's end parts into the band's nodes; the arc's inner nodes from the block.
@@ -632,11 +718,24 @@ bool CauchySolver::assembleWithBlock(std::shared_ptr<const FixedBlock> blk) {
     std::vector<cplx> zc(nc), row(nc);
     std::vector<std::size_t> cn(nc);
     for (std::size_t t = 0; t < nc; ++t) cn[t] = node(len - 1 + t), zc[t] = d_.z[cn[t]];
+    RowTargets t;  // the band has no wall nodes (fixedArc): no wall constant here
+    t.phi.resize(nc), t.psi.resize(nc), t.on_c.assign(nc, 0), t.c = -1;
+    for (std::size_t q = 0; q < nc; ++q) {
+      const std::size_t j = cn[q];
+      t.phi[q] = col_phi_[j] >= 0 ? bpos[static_cast<std::size_t>(col_phi_[j])] : -kcol_phi[j] - 1;
+      t.psi[q] = col_psi_[j] >= 0 ? bpos[static_cast<std::size_t>(col_psi_[j])] : -kcol_psi[j] - 1;
+    }
+    std::vector<int> kq(blk->known.size());
+    for (std::size_t q = 0; q < blk->known.size(); ++q) {
+      const auto [kk, psi] = blk->known[q];
+      const std::size_t j = node(static_cast<std::size_t>(kk));
+      kq[q] = psi ? kcol_psi[j] : kcol_phi[j];
+    }
     RowWork ws;
     inverseSteps(zc, false, ws);
+    RowMajor fb = RowMajor::Zero(nf, nb);
     for (Eigen::Index r = 0; r < nf; ++r) {
       const int k = blk->f_node[static_cast<std::size_t>(r)];
-      const int e = f_idx_[static_cast<std::size_t>(r)];
       if (k >= 0) {
         elementRow(zc.data(), nc, false, blk->z[static_cast<std::size_t>(k)], -1, row.data(), ws);
       } else {
@@ -645,21 +744,13 @@ bool CauchySolver::assembleWithBlock(std::shared_ptr<const FixedBlock> blk) {
       }
       row.front() += blk->end_last[static_cast<std::size_t>(r)];
       row.back() += blk->end_first[static_cast<std::size_t>(r)];
-      const int part = blk->f_part[static_cast<std::size_t>(r)];
-      for (std::size_t t = 0; t < nc; ++t) {
-        const std::size_t j = cn[t];
-        scatterCoefficient(
-            row[t], part, d_.kind[j],
-            [&](bool psi, double c) { a_fb_(r, bpos[static_cast<std::size_t>(psi ? col_psi_[j] : col_phi_[j])]) += c; },
-            [&](bool psi, double c) { b_known_(e, psi ? kcol_psi[j] : kcol_phi[j]) = c; });
-      }
-      for (std::size_t q = 0; q < blk->known.size(); ++q) {
-        const auto [kk, psi] = blk->known[q];
-        const std::size_t j = node(static_cast<std::size_t>(kk));
-        b_known_(e, psi ? kcol_psi[j] : kcol_phi[j]) = blk->b_fk(r, static_cast<Eigen::Index>(q));
-      }
+      double* kn = bk.row(f_idx_[static_cast<std::size_t>(r)]).data();
+      scatterRow(row.data(), nc, blk->f_part[static_cast<std::size_t>(r)], t, fb.row(r).data(), kn);
+      for (std::size_t q = 0; q < kq.size(); ++q) kn[kq[q]] = blk->b_fk(r, static_cast<Eigen::Index>(q));
     }
+    a_fb_ = fb;
   }
+  b_known_ = bk;
   const Eigen::VectorXd cf = blk->col_abs + a_bf_.cwiseAbs().colwise().sum().transpose();
   const Eigen::VectorXd cb = (a_fb_.cwiseAbs().colwise().sum() + a_bb_.cwiseAbs().colwise().sum()).transpose();
   norm1_ = std::max(nf > 0 ? cf.maxCoeff() : 0.0, nb > 0 ? cb.maxCoeff() : 0.0);

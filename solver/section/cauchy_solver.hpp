@@ -71,7 +71,9 @@ public:
                int refactor_iterations = kRefactorIterations);
   bool usesReference() const { return ref_ != nullptr; }
   // A factorised block-path solver about to serve as a reference: forms S^-1 (2 n_B^3 once), so
-  // that each preconditioning is one product instead of two triangular solves. The solvers
+  // that each preconditioning is one product instead of two triangular solves; kept in single
+  // precision (half the bytes each iteration reads; its rounding, ~1e-7, is far below the sections'
+  // difference it preconditions, and every solve's residual is the double one). The solvers
   // preconditioned by it then take other bits than by the LU: a run (and its restore) must prepare
   // every reference alike (SectionFlow does).
   void prepareAsReference();
@@ -148,7 +150,6 @@ private:
   std::vector<int> eq_node_, eq_part_;  // node (-1: the global condition) and part (0 real, 1 imaginary) of each equation
   std::vector<int> col_phi_, col_psi_;  // unknown index of phi / psi at each node, -1 if known
   int col_c_ = -1;                      // the wall constant, -1 without walls
-  Eigen::MatrixXd b_phi_, b_psi_;       // coefficients of the known values in each equation (assembly)
   Eigen::MatrixXd b_known_;             // their nonzero columns side by side: one product per solve
   std::vector<std::pair<int, bool>> known_;  // node and psi (true) or phi of each column of b_known_
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
@@ -165,7 +166,7 @@ private:
   static constexpr int kGmresDepth = 12, kGmresCycles = 3;
   std::shared_ptr<const CauchySolver> ref_;
   Eigen::MatrixXd a_fb_, a_bb_;
-  Eigen::MatrixXd s_inv_;  // S^-1 once prepareAsReference has run
+  Eigen::MatrixXf s_inv_;  // S^-1 in single precision once prepareAsReference has run (a preconditioner)
   mutable std::unique_ptr<CauchySolver> own_;
   std::unique_ptr<std::mutex> own_mutex_ = std::make_unique<std::mutex>();
   int probe_iterations_ = 0;

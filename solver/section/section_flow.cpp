@@ -1,6 +1,7 @@
 #include "solver/section/section_flow.hpp"
 
 #include <fmt/format.h>
+#include <cstring>
 #include <mutex>
 #include <stdexcept>
 
@@ -144,6 +145,26 @@ void SectionFlow::boundaryData(const Eigen::VectorXd& phi, const Vec3d& vel, std
 
 SectionFlow::Evaluation SectionFlow::evaluate(double t, const Eigen::VectorXd& eta, const Eigen::VectorXd& phi,
                                               const Vec3d& vel) const {
+  const bool memo = !field_;
+  if (memo) {
+    const std::lock_guard<std::mutex> lock(memo_.mutex);
+    auto same = [](const double* a, const double* b, Eigen::Index n) {
+      return std::memcmp(a, b, static_cast<std::size_t>(n) * sizeof(double)) == 0;  // bitwise: -0 is not +0
+    };
+    if (memo_.valid && same(&memo_.t, &t, 1) && same(memo_.vel.data(), vel.data(), 3) && memo_.eta.size() == eta.size() &&
+        same(memo_.eta.data(), eta.data(), eta.size()) && memo_.phi.size() == phi.size() && same(memo_.phi.data(), phi.data(), phi.size()))
+      return memo_.ev;
+  }
+  Evaluation ev = evaluateFresh(t, eta, phi, vel);
+  if (memo) {
+    const std::lock_guard<std::mutex> lock(memo_.mutex);
+    memo_.valid = true, memo_.t = t, memo_.vel = vel, memo_.eta = eta, memo_.phi = phi, memo_.ev = ev;
+  }
+  return ev;
+}
+
+SectionFlow::Evaluation SectionFlow::evaluateFresh(double t, const Eigen::VectorXd& eta, const Eigen::VectorXd& phi,
+                                                   const Vec3d& vel) const {
   const Domain& d = domain();
   const std::size_t n = d.size(), m = surf_.size();
   Evaluation ev;

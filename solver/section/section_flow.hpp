@@ -11,6 +11,7 @@
 #include <array>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
 
 #include "solver/section/body_motion.hpp"
@@ -118,17 +119,18 @@ public:
 
   // An extra stream function on the body nodes (indexed by domain node, empty: none), added to the
   // rigid one in the body condition: the normal velocity of a contour that deforms (forward speed).
-  void setBodyStreamFunction(std::vector<double> psi) { body_psi_ = std::move(psi); }
+  void setBodyStreamFunction(std::vector<double> psi) { body_psi_ = std::move(psi), memo_.clear(); }
   const std::vector<double>& bodyStreamFunction() const { return body_psi_; }
   // Its rate d psi / dt on the body nodes (empty: none): the deforming contour's normal acceleration,
   // the body condition of phi_t (d phi_t / dn = d V_n / dt), so that evaluate()'s rest has the
   // pressure of a section whose growth rate changes (a hull passing at speed: U^2 S'').
-  void setBodyStreamFunctionRate(std::vector<double> psi_t) { body_psi_rate_ = std::move(psi_t); }
+  void setBodyStreamFunctionRate(std::vector<double> psi_t) { body_psi_rate_ = std::move(psi_t), memo_.clear(); }
   const std::vector<double>& bodyStreamFunctionRate() const { return body_psi_rate_; }
   // The external field the flow was built with (nullptr: none).
   const ExternalField* field() const { return field_.get(); }
 
 private:
+  Evaluation evaluateFresh(double t, const Eigen::VectorXd& eta, const Eigen::VectorXd& phi, const Vec3d& body_velocity) const;
   void boundaryData(const Eigen::VectorXd& phi, const Vec3d& body_velocity, std::vector<double>& phi_known,
                     std::vector<double>& psi_known) const;
   std::vector<double> body_psi_, body_psi_rate_;
@@ -143,6 +145,29 @@ private:
   std::vector<int> slot_;  // node -> surface index or -1
   std::vector<std::vector<std::size_t>> chains_;  // surface indices of each chain, increasing y
   std::vector<double> nu_;  // beach damping per surface index
+  // The last evaluate()'s arguments and result, kept without an external field (evaluate is then a
+  // function of them, the body stream functions and the flow): a station's loads() and the first
+  // stage of its advance()'s RK4 step evaluate the same state, one of a step's five evaluations
+  // (two solves). The same result to the bit; a copy of the flow starts without it.
+  struct EvaluationMemo {
+    std::mutex mutex;
+    bool valid = false;
+    double t = 0;
+    Eigen::VectorXd eta, phi;
+    Vec3d vel = Vec3d::Zero();
+    Evaluation ev;
+    EvaluationMemo() = default;
+    EvaluationMemo(const EvaluationMemo&) {}
+    EvaluationMemo& operator=(const EvaluationMemo&) {
+      clear();
+      return *this;
+    }
+    void clear() {
+      const std::lock_guard<std::mutex> lock(mutex);
+      valid = false;
+    }
+  };
+  mutable EvaluationMemo memo_;
 };
 
 // Records of a run: time, body kinematics, hydrodynamic load (-rho phi_t over the mean body:
