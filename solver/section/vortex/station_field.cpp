@@ -34,6 +34,14 @@ bool useFast(double tol, std::size_t targets, std::size_t sources) {
 }  // namespace
 
 void StationVortices::velocity(const std::vector<cplx>& z, std::vector<cplx>& w) const {
+  // The blobs' own positions are not kept (they move right after).
+  const bool keep = &z != &z_;
+  if (keep)
+    for (const auto& m : velocity_memo_)
+      if (m.version == version_ && m.z == z) {
+        w = m.out;
+        return;
+      }
   w.assign(z.size(), cplx(0));
   if (z_.empty()) return;
   fast::BlobSet src;
@@ -54,12 +62,21 @@ void StationVortices::velocity(const std::vector<cplx>& z, std::vector<cplx>& w)
     w[i] = {v.u[i], -v.v[i]};
     if (has_centre_ && std::norm(z[i] - c_) > 0) w[i] += -total / (2 * kPi * I * (z[i] - c_));  // the counter-vortex
   }
+  if (keep) {
+    auto& m = velocity_memo_[velocity_memo_next_++ % 2];
+    m.version = version_, m.z = z, m.out = w;
+  }
 }
 
 void StationVortices::potential(const std::vector<cplx>& z, std::vector<cplx>& f) const {
+  if (potential_memo_.version == version_ && potential_memo_.z == z) {
+    f = potential_memo_.out;
+    return;
+  }
   f.assign(z.size(), cplx(0));
   if (has_centre_ && useFast(field_tol_, z.size(), z_.size())) {
     fast::blobPotential(z_, g_, core_, c_, z, f, field_tol_);
+    potential_memo_.version = version_, potential_memo_.z = z, potential_memo_.out = f;
     return;
   }
   const double d2 = core_ * core_;
@@ -84,6 +101,7 @@ void StationVortices::potential(const std::vector<cplx>& z, std::vector<cplx>& f
     }
     f[i] = {phi, psi};
   }
+  potential_memo_.version = version_, potential_memo_.z = z, potential_memo_.out = f;
 }
 
 void StationVortices::potentialRate(const std::vector<cplx>& z, std::vector<cplx>& ft) const {

@@ -92,6 +92,33 @@ double StationVortices::distanceToContour(const Contour& body, cplx p) {
   return std::sqrt(best);
 }
 
+double StationVortices::distanceToBody(const Contour& body, cplx p) const {
+  const auto& q = body.points;
+  if (segment_bins_.empty() || bin_points_ != q.size()) return distanceToContour(body, p);
+  // The bins from p's height outward (distanceToContour's terms, so the same minimum): a segment in no
+  // bin of the band y_lo..y_hi seen so far lies wholly above or below it, at least the band's gap away.
+  auto term = [&](std::uint32_t i) {
+    const std::size_t j = i == 0 ? q.size() - 1 : i - 1;
+    const cplx a(q[j].x(), q[j].y()), ab = cplx(q[i].x(), q[i].y()) - a;
+    const double u = std::clamp(((p - a) * std::conj(ab)).real() / std::norm(ab), 0.0, 1.0);
+    return std::norm(p - (a + u * ab));
+  };
+  const long nb = static_cast<long>(segment_bins_.size());
+  const long b0 = static_cast<long>(std::clamp((p.imag() - bin_y0_) / bin_h_, 0.0, static_cast<double>(nb - 1)));
+  double best = 1e300;
+  for (std::uint32_t i : segment_bins_[static_cast<std::size_t>(b0)]) best = std::min(best, term(i));
+  for (long lo = b0, hi = b0;;) {
+    // The band's gap below and above p (bins lo..hi cover y0 + lo h .. y0 + (hi + 1) h); none past the end bins.
+    const double below = lo > 0 ? p.imag() - (bin_y0_ + static_cast<double>(lo) * bin_h_) : 1e300;
+    const double above = hi < nb - 1 ? bin_y0_ + static_cast<double>(hi + 1) * bin_h_ - p.imag() : 1e300;
+    const double gap = std::min(below, above);
+    if (gap >= 1e300 || gap * gap > best * (1 + 1e-9)) break;
+    const long b = below <= above ? --lo : ++hi;
+    for (std::uint32_t i : segment_bins_[static_cast<std::size_t>(b)]) best = std::min(best, term(i));
+  }
+  return std::sqrt(best);
+}
+
 void StationVortices::setBodyBox(const Contour* body) {
   if (!body || body->points.empty()) return;
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
@@ -185,13 +212,20 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
                            double dt) {
   const Domain& d = flow.domain();
   setBodyBox(body);
-  // 0. The wall load over the interval since the last creation (before this one's flux).
+  // 0. The wall load over the interval since the last creation (before this one's flux). Its boundary
+  // solution is the creation's (the same blobs, phi and vel).
+  // The wall vorticity of these blobs is also the first part of the vortex-force load's, whose sum
+  // over the blobs then goes on over the created ones (addWallVorticity: the same sums, in the same order).
+  std::vector<cplx> f_before;
+  std::vector<double> om;
+  const std::size_t blobs_before = z_.size();
   if (flow.hasBody()) {
-    const auto wb = wallPotential(flow, phi, vel, &mismatch_);
+    const auto wb = wallPotential(flow, phi, vel, &mismatch_, &f_before);
+    addWallVorticity(flow, 0, om);
     if (w_after_.size() == wb.size()) {
       std::vector<double> val(d.size(), 0.0);
       for (std::size_t k = 0; k < d.body.size(); ++k) val[d.body[k]] = (wb[k] - w_after_[k]) / dt;
-      wall_load_ = rho_ * bodyIntegral(d, val, flow.spec().ref) + friction(flow, wallVorticity(flow));
+      wall_load_ = rho_ * bodyIntegral(d, val, flow.spec().ref) + friction(flow, om);
       has_wall_load_ = true;
     }
   }
@@ -208,7 +242,7 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
     chain_ = std::move(next);
     ref_ = flow.spec().ref, reach_ = 0;  // for the released blobs' frame weight (as in step 2)
     for (int k : d.body) reach_ = std::max(reach_, std::abs(d.z[k] - ref_));
-    const auto f = flow.solveBoundary(phi, vel);
+    const auto& f = f_before;
     const auto U = slip(flow, f, vel);  // the outer flow's slip: the sheets are not in it
     auto defect = sheets_.wallDefect(chain_);
     double s2 = 0;
@@ -235,7 +269,7 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
     const std::size_t first = z_.size();
     std::vector<std::size_t> row(d.body.size(), static_cast<std::size_t>(-1));
     for (int pass = 0; pass < creation_passes_; ++pass) {
-      const auto f = flow.solveBoundary(phi, vel);
+      const auto f = pass == 0 ? std::move(f_before) : flow.solveBoundary(phi, vel);
       const auto s = slip(flow, f, vel);
       double s2 = 0;
       std::size_t n2 = 0;
@@ -264,13 +298,17 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
         }
         budget_.created += g;
       }
+      touch();
     }
     for (std::size_t j = first; j < z_.size(); ++j) budget_.created_abs += std::abs(g_[j]);
   }
-  if (flow.hasBody()) w_after_ = wallPotential(flow, phi, vel);
+  // The boundary solution after the creation: the vortex-force load's and the predictor's.
+  std::vector<cplx> f_after;
+  if (flow.hasBody()) w_after_ = wallPotential(flow, phi, vel, nullptr, &f_after);
   if (z_.empty() && sheets) {
     // Only sheets so far: their load, then their move.
-    recordVortexLoad(flow, flow.solveBoundary(phi, vel), {}, vel, {}, {});
+    addWallVorticity(flow, blobs_before, om);
+    recordVortexLoad(flow, f_after, {}, vel, {}, {}, std::move(om));
     moveSheets(flow, vel, sheet_u, sheet_v, dt);
     budget_.total = sheets_.circulation();
     for (double g : g_) budget_.total += g;
@@ -294,17 +332,21 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
   auto frame = [&](cplx p) {  // u + i v of the body frame at p, blended to zero away from the body
     return bodyFrameWeight(p) * (cplx(vel(0), vel(1)) + I * vel(2) * (p - ref));
   };
-  const auto f1 = flow.solveBoundary(phi, vel);
+  const auto f1 = flow.hasBody() ? std::move(f_after) : flow.solveBoundary(phi, vel);
   std::array<std::vector<cplx>, 3> mode_velocity;
   const auto w1 = blobVelocity(flow, f1, flow.hasBody() ? &mode_velocity : nullptr);
   std::vector<cplx> u1(z_.size()), fr(z_.size());
   for (std::size_t j = 0; j < z_.size(); ++j) fr[j] = frame(z0[j]), u1[j] = std::conj(w1[j]) - fr[j];
-  if (flow.hasBody()) recordVortexLoad(flow, f1, u1, vel, mode_velocity, fr);
+  if (flow.hasBody()) {
+    addWallVorticity(flow, blobs_before, om);
+    recordVortexLoad(flow, f1, u1, vel, mode_velocity, fr, std::move(om));
+  }
   for (std::size_t j = 0; j < z_.size(); ++j) {
     cplx p = z0[j] + dt * u1[j];
     reflect(flow, body, z0[j], p);
     z_[j] = p;
   }
+  touch();
   const auto w2 = blobVelocity(flow, flow.solveBoundary(phi, vel));
   // 3-4. Convection's corrector, random walk, reflection.
   const double sig = std::sqrt(2 * nu_ * dt);
@@ -318,6 +360,7 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
     reflect(flow, body, p, q);
     z_[j] = q;
   }
+  touch();
   if (sheets) moveSheets(flow, vel, sheet_u, sheet_v, dt);  // after the blobs' draws: their sequence is the blob layer's
   // 5. Removal in the beaches.
   const double keep = d.half_length - flow.spec().beach.length;
@@ -325,7 +368,7 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
   for (cplx p : z_) any = any || std::abs(p.real()) > keep || p.imag() > -surface_band_ * core_;
   std::vector<double> w_kept;
   removal_load_ = Vec3d::Zero();
-  if (any && flow.hasBody()) w_kept = wallPotential(flow, phi, vel);
+  if (any && flow.hasBody() && removal_diagnostic_) w_kept = wallPotential(flow, phi, vel);
   std::size_t n = 0;
   for (std::size_t j = 0; j < z_.size(); ++j) {
     if (std::abs(z_[j].real()) > keep || z_[j].imag() > -surface_band_ * core_) {
@@ -334,6 +377,7 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
     }
     z_[n] = z_[j], g_[n] = g_[j], u_[n] = u_[j], ++n;
   }
+  if (n != z_.size()) touch();
   z_.resize(n), g_.resize(n), u_.resize(n);
   if (!w_kept.empty()) {
     // Diagnostic: the load of the removal's jump of W if it were spread over this step.
@@ -348,11 +392,12 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
   if (merge_every_ > 0 && body && steps_ % merge_every_ == 0) {
     const MergeCells cells{merge_from_ * core_, merge_cell_ * core_, merge_near_cell_ * core_, merge_levels_};
     std::vector<double> side(z_.size());
-    for (std::size_t k = 0; k < z_.size(); ++k) side[k] = mergeCellSide(distanceToContour(*body, z_[k]), cells);
+    for (std::size_t k = 0; k < z_.size(); ++k) side[k] = mergeCellSide(distanceToBody(*body, z_[k]), cells);
     // A centroid of a cell across a corner could fall inside the body: that cell is left as it is.
     const MergeStats st = mergeSameSignCells(z_, g_, [&](std::size_t k) { return side[k]; }, &u_,
                                              [&](cplx c) { return !inside(*body, c); });
     last_merged_ = st.before - st.after, merged_away_ += last_merged_;
+    touch();
   }
   budget_.total = sheets_.circulation();
   for (double g : g_) budget_.total += g;
@@ -370,6 +415,7 @@ void StationVortices::moveSheets(const SectionFlow& flow, const Vec3d& vel, cons
     // Earth frame, as u_ of the blobs: the wall's rigid velocity plus the sheet's own.
     u_.push_back(r.velocity + bodyFrameWeight(p) * (cplx(vel(0), vel(1)) + I * vel(2) * (p - ref)));
   }
+  touch();
 }
 
 void StationVortices::remapSheets(const WallChain& from, const WallChain& to) {
@@ -445,9 +491,9 @@ WallLayer parseWallLayer(const std::string& name, const std::string& where) {
 namespace ssfsrvm::section::vortex {
 
 std::vector<double> StationVortices::wallPotential(const SectionFlow& flow, const Eigen::VectorXd& phi, const Vec3d& vel,
-                                                   double* mismatch) const {
+                                                   double* mismatch, std::vector<cplx>* f_out) const {
   const Domain& d = flow.domain();
-  const auto f = flow.solveBoundary(phi, vel);
+  auto f = flow.solveBoundary(phi, vel);
   std::vector<cplx> mids;
   for (std::size_t k = 0; k + 1 < d.body.size(); ++k) mids.push_back(0.5 * (d.z[d.body[k]] + d.z[d.body[k + 1]]));
   std::vector<cplx> w;
@@ -467,31 +513,82 @@ std::vector<double> StationVortices::wallPotential(const SectionFlow& flow, cons
     W[k + 1] = W[k] + (f[d.body[k + 1]].real() - f[d.body[k]].real()) + (w[k] * dz).real();
   }
   if (mismatch) *mismatch = i1 >= 0 ? W.back() - phi(i1) : 0.0;
+  if (f_out) *f_out = std::move(f);
   return W;
 }
 
+namespace {
+// exp(-x) underflows to exactly 0 in double beyond x = 745.13.
+constexpr double kUnderflow = 750;
+}  // namespace
+
 std::vector<double> StationVortices::wallVorticity(const SectionFlow& flow) const {
-  const Domain& d = flow.domain();
-  const double d2 = core_ * core_;
-  std::vector<double> om(d.body.size() > 0 ? d.body.size() - 1 : 0, 0.0);
-  for (std::size_t k = 0; k < om.size(); ++k) {
-    const cplx a = d.z[d.body[k]], b = d.z[d.body[k + 1]], m = 0.5 * (a + b), n = -I * (b - a);  // n into the fluid
-    // Each blob on the fluid side of the panel's line with its mirror image across that line, of the SAME
-    // sign (the even extension of the vorticity, as MappedRvm::vortexForce): a one-sided kernel sum sees
-    // only the half of a core inside the fluid and reads half the wall vorticity as the core shrinks.
-    // The image is as far from m as the blob (m is on the line): its kernel doubles the blob's. Blobs
-    // behind the line (round a corner) get none.
-    for (std::size_t j = 0; j < z_.size(); ++j) {
-      const double kernel = g_[j] * std::exp(-std::norm(m - z_[j]) / d2) / (kPi * d2);
-      om[k] += ((z_[j] - m) * std::conj(n)).real() > 0 ? 2 * kernel : kernel;
-    }
-  }
+  std::vector<double> om;
+  addWallVorticity(flow, 0, om);
   return om;
+}
+
+void StationVortices::addWallVorticity(const SectionFlow& flow, std::size_t first, std::vector<double>& om) const {
+  const Domain& d = flow.domain();
+  const std::size_t np = d.body.size() > 0 ? d.body.size() - 1 : 0;
+  if (first == 0 || om.size() != np) om.assign(np, 0.0);
+  if (np == 0 || first >= z_.size()) return;
+  const double d2 = core_ * core_;
+  std::vector<cplx> mid(np), nrm(np);
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (std::size_t k = 0; k < np; ++k) {
+    const cplx a = d.z[d.body[k]], b = d.z[d.body[k + 1]];
+    mid[k] = 0.5 * (a + b), nrm[k] = -I * (b - a);  // n into the fluid
+    x0 = std::min(x0, mid[k].real()), x1 = std::max(x1, mid[k].real());
+    y0 = std::min(y0, mid[k].imag()), y1 = std::max(y1, mid[k].imag());
+  }
+  // Pairs beyond kUnderflow cores^2 add exp(-x) = 0 exactly, so only the panels within that radius R of
+  // a blob are visited: the midpoints in cells of side h >= R / 4, a blob's within `reach` cells of its own.
+  // The blobs are the outer loop, in increasing index: every panel's sum has the order of the full loop.
+  const double R = core_ * std::sqrt(kUnderflow);
+  const double h = std::max({0.25 * R, (x1 - x0) / 200, (y1 - y0) / 200, 1e-300});
+  const auto nx = static_cast<long>((x1 - x0) / h) + 1, ny = static_cast<long>((y1 - y0) / h) + 1;
+  const long reach = static_cast<long>(std::ceil(R / h));
+  std::vector<std::uint32_t> start(static_cast<std::size_t>(nx * ny) + 1, 0), list(np);
+  auto cellOf = [&](std::size_t k) {
+    return static_cast<std::size_t>(static_cast<long>((mid[k].imag() - y0) / h) * nx + static_cast<long>((mid[k].real() - x0) / h));
+  };
+  for (std::size_t k = 0; k < np; ++k) ++start[cellOf(k) + 1];
+  for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t k = 0; k < np; ++k) list[fill[cellOf(k)]++] = static_cast<std::uint32_t>(k);
+  }
+  for (std::size_t j = first; j < z_.size(); ++j) {
+    const cplx p = z_[j];
+    const double fx = std::floor((p.real() - x0) / h), fy = std::floor((p.imag() - y0) / h);
+    const auto r = static_cast<double>(reach);
+    if (!(fx >= -r && fx < static_cast<double>(nx) + r && fy >= -r && fy < static_cast<double>(ny) + r)) continue;
+    const long cx = static_cast<long>(fx), cy = static_cast<long>(fy);
+    const double gk = g_[j];
+    for (long iy = std::max(cy - reach, 0L); iy <= std::min(cy + reach, ny - 1); ++iy)
+      for (long ix = std::max(cx - reach, 0L); ix <= std::min(cx + reach, nx - 1); ++ix) {
+        const auto c = static_cast<std::size_t>(iy * nx + ix);
+        for (std::uint32_t e = start[c]; e < start[c + 1]; ++e) {
+          const std::uint32_t k = list[e];
+          // Each blob on the fluid side of the panel's line with its mirror image across that line, of the
+          // SAME sign (the even extension of the vorticity, as MappedRvm::vortexForce): a one-sided kernel
+          // sum sees only the half of a core inside the fluid and reads half the wall vorticity as the core
+          // shrinks. The image is as far from m as the blob (m is on the line): its kernel doubles the
+          // blob's. Blobs behind the line (round a corner) get none.
+          const double x = std::norm(mid[k] - p) / d2;
+          if (x > kUnderflow) continue;
+          const double kernel = gk * std::exp(-x) / (kPi * d2);
+          om[k] += ((p - mid[k]) * std::conj(nrm[k])).real() > 0 ? 2 * kernel : kernel;
+        }
+      }
+  }
 }
 
 void StationVortices::setBlobs(std::vector<cplx> z, std::vector<double> g) {
   if (z.size() != g.size()) throw InputError("station blobs", fmt::format("{} positions and {} circulations", z.size(), g.size()));
   z_ = std::move(z), g_ = std::move(g);
+  touch();
   u_.assign(z_.size(), cplx(0));
   budget_.total = 0;
   for (double x : g_) budget_.total += x;
@@ -499,7 +596,7 @@ void StationVortices::setBlobs(std::vector<cplx> z, std::vector<double> g) {
 
 void StationVortices::recordVortexLoad(const SectionFlow& flow, const std::vector<cplx>& f, const std::vector<cplx>& u,
                                        const Vec3d& vel, const std::array<std::vector<cplx>, 3>& wx,
-                                       const std::vector<cplx>& frame) {
+                                       const std::vector<cplx>& frame, std::vector<double> om) {
   const Domain& d = flow.domain();
   const cplx ref = flow.spec().ref;
   // Vortex force: (omega x u) . grad X = Re(i omega (u + i v) dX/dz) per blob (wx = grad X_k at the blobs).
@@ -514,7 +611,6 @@ void StationVortices::recordVortexLoad(const SectionFlow& flow, const std::vecto
   // friction() below, so the viscous term is friction() - mu sum omega dX_k.
   auto s = slip(flow, f, vel);
   const std::vector<double> outer_slip = s;
-  auto om = wallVorticity(flow);
   if (layer_ == WallLayer::Sheets && sheet_defect_.size() == s.size()) {
     // The slip left after the sheets' creation (zero on the creation panels) and their wall vorticity.
     for (std::size_t k = 0; k < s.size(); ++k) s[k] -= sheet_defect_[k], om[k] += sheet_omega_[k];
@@ -651,6 +747,7 @@ void StationVortices::restore(CheckpointReader& r) {
   }
   g_ = r.doubles();
   if (g_.size() != n) r.fail("blob circulations that do not match the positions");
+  touch();
   budget_.created = r.f64(), budget_.removed = r.f64(), budget_.total = r.f64(), budget_.created_abs = r.f64();
   w_after_ = r.doubles();
   r.matrix(wall_load_), r.matrix(removal_load_);

@@ -98,7 +98,7 @@ public:
   // no net circulation) and phi's cut is the segment between them, not a line to the bottom. With a
   // cut down to the bottom the free-surface data would force the irrotational part to cancel the
   // circulation of every new blob row (measured: creation left the slip unchanged).
-  void setCentre(cplx c) { c_ = c, has_centre_ = true; }
+  void setCentre(cplx c) { c_ = c, has_centre_ = true, touch(); }
   void velocity(const std::vector<cplx>& z, std::vector<cplx>& w) const override;
   void potential(const std::vector<cplx>& z, std::vector<cplx>& f) const override;
   void potentialRate(const std::vector<cplx>& z, std::vector<cplx>& f_t) const override;
@@ -151,11 +151,14 @@ public:
   bool earthFrameWall() const { return earth_wall_; }
   // W at the body nodes (indexed as Domain::body) and the port-waterline mismatch
   // W(port) - Phi_surface(port waterline), the circulation defect of the path.
+  // f_out: the boundary solution it was built on (flow.solveBoundary(phi, vel)).
   std::vector<double> wallPotential(const SectionFlow& flow, const Eigen::VectorXd& phi, const Vec3d& vel,
-                                    double* mismatch = nullptr) const;
+                                    double* mismatch = nullptr, std::vector<cplx>* f_out = nullptr) const;
   double lastMismatch() const { return mismatch_; }
   // Diagnostic: the part of the next wall load that is the removal (surface band, beaches) of this step.
+  // Opt-in (setRemovalDiagnostic(true); zero otherwise): it costs two more wall potentials per step.
   const Vec3d& removalLoad() const { return removal_load_; }
+  void setRemovalDiagnostic(bool on) { removal_diagnostic_ = on; }
 
   // Population control: every `every` steps, same-sign blobs farther than `from` cores from the
   // body are merged in cells of `cell` cores (population.hpp); every <= 0 switches it off.
@@ -172,6 +175,8 @@ public:
   std::size_t lastMergedAway() const { return last_merged_; }
   // Distance of p from the body's contour (the section at rest that step() is given).
   static double distanceToContour(const Contour& body, cplx p);
+  // The same distance (to the bit) through the segments' height bins of the body last given to step().
+  double distanceToBody(const Contour& body, cplx p) const;
   // The shear-free surface band, in cores below z = 0: no creation above it, blobs entering it are removed.
   void setSurfaceBand(double cores) { surface_band_ = cores; }
   // Distance of the created row from the wall, in cores (default 1; Gamma = u_s ds / erf(offset)). The
@@ -218,7 +223,7 @@ public:
 
   // Evaluation of the blobs' field (station_field.cpp): relative L2 tolerance allowed to the fast
   // summation of solver/fast where it is cheaper than the direct sums; 0 means direct sums always.
-  void setFieldTolerance(double tol) { field_tol_ = tol; }
+  void setFieldTolerance(double tol) { field_tol_ = tol, touch(); }
   double fieldTolerance() const { return field_tol_; }
 
   const std::vector<cplx>& positions() const { return z_; }
@@ -244,8 +249,14 @@ private:
                                  std::array<std::vector<cplx>, 3>* modes = nullptr) const;
   // mu omega_wall along t, omega (wallVorticity) from the kernels.
   Vec3d friction(const SectionFlow& flow, const std::vector<double>& omega) const;
+  // om: the wall vorticity of the blobs (wallVorticity).
   void recordVortexLoad(const SectionFlow& flow, const std::vector<cplx>& f, const std::vector<cplx>& u, const Vec3d& vel,
-                        const std::array<std::vector<cplx>, 3>& mode_velocity, const std::vector<cplx>& frame);
+                        const std::array<std::vector<cplx>, 3>& mode_velocity, const std::vector<cplx>& frame,
+                        std::vector<double> om);
+  // Adds the kernels of blobs first.. to om (reset to zeros when first = 0 or of another size):
+  // wallVorticity(flow) is addWallVorticity(flow, 0, om), and a sum over blobs 0..n-1 continued over
+  // the blobs n.. is the same sum (in the same order) as over all of them.
+  void addWallVorticity(const SectionFlow& flow, std::size_t first, std::vector<double>& om) const;
   void reflect(const SectionFlow& flow, const Contour* body, cplx from, cplx& to) const;
   // Sheets: their move and release into blobs (step 3 of wall_sheets.hpp), their vortex force.
   void moveSheets(const SectionFlow& flow, const Vec3d& vel, const std::vector<double>& u, const std::vector<double>& v, double dt);
@@ -267,7 +278,7 @@ private:
   bool has_wall_load_ = false;
   Vec3d vortex_load_ = Vec3d::Zero();
   Vec3d vortex_parts_[6] = {Vec3d::Zero(), Vec3d::Zero(), Vec3d::Zero(), Vec3d::Zero(), Vec3d::Zero(), Vec3d::Zero()};
-  bool earth_wall_ = false;
+  bool earth_wall_ = false, removal_diagnostic_ = false;
   bool has_vortex_load_ = false;
   double mismatch_ = 0;
   double merge_from_ = 6, merge_cell_ = 1, surface_band_ = 3;
@@ -300,6 +311,18 @@ private:
   std::size_t bin_points_ = 0;
   // The candidate segments of the heights y0..y1, in increasing index (the order of the full loops).
   void segmentsAt(double y0, double y1, std::vector<std::uint32_t>& out) const;
+  // The field's last values at the same points while the blobs have not changed (station_field.cpp): a
+  // step asks for the potential at the nodes and the velocity at the panel midpoints up to four times on
+  // one blob set. The kept values are the sums' own, so the bits are those without them. touch() after
+  // any change of the blobs, the centre or the tolerance.
+  struct FieldMemo {
+    std::uint64_t version = 0;
+    std::vector<cplx> z, out;
+  };
+  mutable FieldMemo potential_memo_, velocity_memo_[2];
+  mutable std::size_t velocity_memo_next_ = 0;
+  std::uint64_t version_ = 1;
+  void touch() { ++version_; }
 };
 
 }  // namespace ssfsrvm::section::vortex

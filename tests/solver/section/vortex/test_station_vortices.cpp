@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <fmt/format.h>
+#include <numbers>
+#include <random>
 
 #include "solver/common/error.hpp"
 #include "solver/section/vortex/station_vortices.hpp"
@@ -261,4 +263,99 @@ TEST(StationVortices, WallVorticityOfAUniformLayerAtAFlatWall) {
   EXPECT_GE(checked, 10);
   EXPECT_LT(worst, 0.01);
   EXPECT_THROW(vort->setBlobs({cplx(0, -0.3)}, {}), ssfsrvm::InputError);
+}
+
+// The wall vorticity visits only the panels within sqrt(750) cores of each blob (beyond, exp(-x) = 0
+// exactly in double) with the blobs as the outer loop: every panel's sum must be the full loop's to the
+// bit. Seeded blobs from the wall layer out to 60 cores, of both signs.
+TEST(StationVortices, WallVorticityIsTheFullLoopsSumToTheBit) {
+  const Contour body = rectangleSection(0.40, 0.20, 0.0, 0.05);
+  FlowSpec f;
+  f.domain.depth = 1.0;
+  f.domain.half_length = 3.0;
+  f.domain.body_panels = 80;
+  f.domain.fs_dx = 0.05;
+  f.domain.fs_dx_near = 0.01;
+  f.domain.fs_growth = 1.15;
+  f.domain.closure_dx_max = 0.2;
+  f.beach = {1.0, 6.0};
+  const double core = 0.005;
+  auto vort = std::make_shared<vortex::StationVortices>(1e-6, core, 1000, 1);
+  vort->setCentre({0, -0.1});
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<cplx> z;
+  std::vector<double> g;
+  for (int j = 0; j < 3000; ++j) {
+    const double reach = j % 3 == 0 ? 60 * core : 3 * core;  // a third far out, the rest in the layer
+    const cplx p(0.2 * u(rng) + reach * u(rng), -0.1 + 0.1 * u(rng) + reach * u(rng));
+    z.push_back(p), g.push_back(1e-4 * u(rng));
+  }
+  vort->setBlobs(z, g);
+  const SectionFlow flow(&body, f, vort);
+  const Domain& d = flow.domain();
+  const auto om = vort->wallVorticity(flow);
+  ASSERT_EQ(om.size() + 1, d.body.size());
+  const double d2 = core * core;
+  std::size_t nonzero = 0;
+  for (std::size_t k = 0; k < om.size(); ++k) {
+    const cplx a = d.z[d.body[k]], b = d.z[d.body[k + 1]], m = 0.5 * (a + b), n = -cplx(0, 1) * (b - a);
+    double s = 0;
+    for (std::size_t j = 0; j < z.size(); ++j) {
+      const double kernel = g[j] * std::exp(-std::norm(m - z[j]) / d2) / (std::numbers::pi * d2);
+      s += ((z[j] - m) * std::conj(n)).real() > 0 ? 2 * kernel : kernel;
+    }
+    EXPECT_EQ(om[k], s) << k;
+    nonzero += s != 0;
+  }
+  EXPECT_GT(nonzero, om.size() / 2);
+}
+
+// The distance to the body through the segments' height bins (the merging's) is distanceToContour's to
+// the bit, at seeded points inside, near and far from the rolling circle's section.
+TEST(StationVortices, DistanceToBodyIsDistanceToContour) {
+  const Contour body = circleSection(0.14, 0, 1024);
+  auto vort = std::make_shared<vortex::StationVortices>(1e-3, 0.01, 1000, 3);
+  vort->setCentre({0, -0.07});
+  const SectionFlow flow(&body, ssfsrvm::test::circleTank(), vort);
+  const Eigen::VectorXd phi = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(flow.surfaceSize()));
+  vort->step(flow, phi, Vec3d(0, 0, 1.0), &body, 1e-2);  // gives it the body (its bins)
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 4000; ++i) {
+    const double r = i % 2 ? 0.5 : 0.16;
+    const cplx p(r * u(rng), r * 0.5 * (u(rng) - 1));
+    EXPECT_EQ(vort->distanceToBody(body, p), vortex::StationVortices::distanceToContour(body, p)) << p;
+  }
+}
+
+// The field's kept values (station_field.cpp) are the sums' own and go with any change of the blobs:
+// after setBlobs the potential and velocity are those of a fresh station with the new blobs.
+TEST(StationVortices, KeptFieldValuesFollowTheBlobs) {
+  auto make = [](const std::vector<cplx>& z) {
+    auto v = std::make_shared<vortex::StationVortices>(1e-6, 0.01, 1000, 1);
+    v->setCentre({0, -0.1});
+    v->setFieldTolerance(1e-6);
+    v->setBlobs(z, std::vector<double>(z.size(), 1e-3));
+    return v;
+  };
+  std::vector<cplx> z1, z2, pts;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int j = 0; j < 400; ++j) z1.emplace_back(0.3 * u(rng), -0.3 + 0.1 * u(rng)), z2.emplace_back(0.3 * u(rng), -0.3 + 0.1 * u(rng));
+  for (int i = 0; i < 200; ++i) pts.emplace_back(0.5 * u(rng), -0.5 + 0.4 * u(rng));
+  auto a = make(z1);
+  std::vector<cplx> f1, w1, f1again, w1again, f2, w2, g2, x2;
+  a->potential(pts, f1), a->velocity(pts, w1);
+  a->potential(pts, f1again), a->velocity(pts, w1again);
+  EXPECT_EQ(f1, f1again);
+  EXPECT_EQ(w1, w1again);
+  a->setBlobs(z2, std::vector<double>(z2.size(), 1e-3));
+  a->potential(pts, f2), a->velocity(pts, w2);
+  auto b = make(z2);
+  b->potential(pts, g2), b->velocity(pts, x2);
+  EXPECT_EQ(f2, g2);
+  EXPECT_EQ(w2, x2);
+  EXPECT_NE(f1, f2);
+  EXPECT_NE(w1, w2);
 }

@@ -50,6 +50,7 @@ inline ViscousRoll viscousRoll(int panels, int per, int cycles, std::uint64_t se
     vort->setSurfaceBand(band);
     vort->setCreationPasses(creation_passes);
     vort->setFieldTolerance(1e-6);  // the ship runs' default (flow_station.hpp: 1e-10 .. 1e-9 measured on a station's field)
+    vort->setRemovalDiagnostic(true);  // b44_removal
     if (configure) configure(*vort);
     const SectionFlow flow(&body, f, visc ? vort : nullptr);
     const auto motion = harmonicMotion(2, amp, w, T);
