@@ -2,7 +2,7 @@
 // FlowSpec::reference_solve): GMRES on the band's Schur complement preconditioned by the factorised
 // Schur complement of an earlier section. The solutions must be the dense LU's to round-off, the
 // refactorisation rule must act, bad geometry must still be refused, and a sequence rebuilt from a
-// checkpointed reference section must repeat bit for bit.
+// checkpointed reference section must repeat bit for bit; the flow keeps an evaluation only for the same state.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -243,4 +243,47 @@ TEST(ReferenceSolve, ExistingPathsKeepTheirBits) {
     const SectionFlow first(&c, f);
     expectSameBits(stepOn(first), stepOn(plain), "reference_solve on the first section, fixed_from " + std::to_string(fixed_from));
   }
+}
+
+// SectionFlow::evaluate keeps its last result (a station's loads() and its RK4 step's first stage
+// evaluate the same state): the same arguments give the same bits as a fresh flow's evaluation, and
+// a new body stream function or its rate, or other arguments, are evaluated anew.
+TEST(ReferenceSolve, EvaluationKeptOnlyForTheSameState) {
+  FlowSpec f;
+  f.domain = latticeSpec();
+  f.reference_solve = true;
+  const Contour c = circleSection(0.13, 0, 1024);
+  SectionFlow flow(&c, f);
+  const SectionFlow fresh(&c, f);
+  const auto m = static_cast<Eigen::Index>(flow.surfaceSize());
+  Eigen::VectorXd eta(m), phi(m);
+  for (Eigen::Index i = 0; i < m; ++i) eta(i) = 1e-3 * std::sin(7 * flow.surfaceY(static_cast<std::size_t>(i))), phi(i) = 1e-3 * std::cos(3.0 * static_cast<double>(i));
+  const Vec3d v(0.01, -0.02, 0.05);
+  auto same = [](const SectionFlow::Evaluation& a, const SectionFlow::Evaluation& b) {
+    return a.rest == b.rest && a.deta == b.deta && a.dphi == b.dphi;
+  };
+  const auto a = flow.evaluate(0.1, eta, phi, v);
+  const long solves = flow.solver().solveCount();
+  EXPECT_TRUE(same(flow.evaluate(0.1, eta, phi, v), a));
+  EXPECT_EQ(flow.solver().solveCount(), solves) << "the same state: the kept result, no solve";
+  EXPECT_TRUE(same(fresh.evaluate(0.1, eta, phi, v), a));
+  EXPECT_FALSE(same(flow.evaluate(0.1, eta, phi, Vec3d(0.01, -0.02, 0.06)), a));
+  (void)flow.evaluate(0.2, eta, phi, v);  // another time (the same result here: no patch), solved again
+  EXPECT_GT(flow.solver().solveCount(), solves + 2);
+  Eigen::VectorXd eta2 = eta;
+  eta2(m / 2) += 1e-4;
+  EXPECT_FALSE(same(flow.evaluate(0.1, eta2, phi, v), a));
+  EXPECT_TRUE(same(flow.evaluate(0.1, eta, phi, v), a));
+  // A deforming contour's stream function and its rate change the body data: not the kept result.
+  std::vector<double> psi(flow.domain().size(), 0.0), rate(flow.domain().size(), 0.0);
+  for (int b : flow.domain().body) psi[b] = 1e-3 * flow.domain().z[b].real(), rate[b] = 2e-3 * flow.domain().z[b].imag();
+  flow.setBodyStreamFunction(psi);
+  const auto b1 = flow.evaluate(0.1, eta, phi, v);
+  EXPECT_FALSE(same(b1, a));
+  flow.setBodyStreamFunctionRate(rate);
+  const auto b2 = flow.evaluate(0.1, eta, phi, v);
+  EXPECT_NE(b2.rest, b1.rest);
+  SectionFlow other(&c, f);
+  other.setBodyStreamFunction(psi), other.setBodyStreamFunctionRate(rate);
+  EXPECT_TRUE(same(other.evaluate(0.1, eta, phi, v), b2));
 }
