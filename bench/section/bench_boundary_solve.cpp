@@ -157,11 +157,11 @@ struct SequenceRow {
   int probe_max = 0;
 };
 
-SequenceRow measureSequence(int panels, int sections, double dr, int refactor_iterations) {
+SequenceRow measureSequence(int panels, int sections, double dr, int refactor_iterations, int contour_points) {
   FlowSpec f = spec(panels);
   f.domain.fs_fixed_from = 0.2 + 2 * f.domain.fs_dx_near;
   std::vector<Contour> secs;
-  for (int k = 0; k <= sections; ++k) secs.push_back(circleSection(0.2 - dr * (sections - k), 0, 2048));
+  for (int k = 0; k <= sections; ++k) secs.push_back(circleSection(0.2 - dr * (sections - k), 0, contour_points));
   std::vector<Domain> doms;
   for (const auto& c : secs) doms.push_back(buildDomain(&c, f.domain));
   const auto blk = CauchySolver::fixedBlock(doms.front());
@@ -588,7 +588,7 @@ int forwardSpeedCase(const std::string& file, const std::vector<std::string>& se
 
 int main(int argc, char** argv) {
   bool json = false, reuse = false, sequence = false;
-  int seq_sections = 20, refactor_iterations = CauchySolver::kRefactorIterations;
+  int seq_sections = 20, refactor_iterations = CauchySolver::kRefactorIterations, contour_points = 2048;
   std::vector<int> panels;
   std::string case_file;
   std::vector<std::string> sets;
@@ -599,13 +599,15 @@ int main(int argc, char** argv) {
     else if (std::strcmp(argv[i], "--sequence") == 0) sequence = true;
     else if (std::strcmp(argv[i], "--sections") == 0 && i + 1 < argc) seq_sections = std::atoi(argv[++i]);
     else if (std::strcmp(argv[i], "--refactor-iterations") == 0 && i + 1 < argc) refactor_iterations = std::atoi(argv[++i]);
+    else if (std::strcmp(argv[i], "--contour-points") == 0 && i + 1 < argc) contour_points = std::atoi(argv[++i]);
     else if (std::strcmp(argv[i], "--case") == 0 && i + 1 < argc) case_file = argv[++i];
     else if (std::strcmp(argv[i], "--steps") == 0 && i + 1 < argc) steps = std::atoi(argv[++i]);
     else if (std::strcmp(argv[i], "--planes") == 0 && i + 1 < argc) planes = std::atoi(argv[++i]);
     else if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) sets.emplace_back(argv[++i]);
     else if (std::atoi(argv[i]) > 0) panels.push_back(std::atoi(argv[i]));
     else {
-      std::fprintf(stderr, "bench_boundary_solve: unknown argument '%s' (panel counts, --json, --reuse, --case FILE, --set key=value, --steps N, --planes K)\n", argv[i]);
+      std::fprintf(stderr, "bench_boundary_solve: unknown argument '%s' (panel counts, --json, --reuse, --sequence, --sections K, "
+                   "--refactor-iterations N, --contour-points N, --case FILE, --set key=value, --steps N, --planes K)\n", argv[i]);
       return 2;
     }
   }
@@ -618,13 +620,17 @@ int main(int argc, char** argv) {
   }
   if (sequence) {
     if (panels.empty()) panels = {80, 200, 400};
-    std::printf("a plane's changed sections: circle R 0.19 -> 0.2 m in %d steps of %.2g m (the ship tank, fs_fixed_from 0.24 m), CPU s "
-                "per section; the three side by side section by section:\n", seq_sections, 0.01 / seq_sections);
+    if (contour_points < 8) {
+      std::fprintf(stderr, "bench_boundary_solve: --contour-points at least 8\n");
+      return 2;
+    }
+    std::printf("a plane's changed sections: circle R 0.19 -> 0.2 m (%d contour points) in %d steps of %.2g m (the ship tank, fs_fixed_from "
+                "0.24 m), CPU s per section; the three side by side section by section:\n", contour_points, seq_sections, 0.01 / seq_sections);
     std::printf("%7s %8s %5s | %9s %9s %9s %6s %6s | %9s | %9s %9s %9s %6s %6s | %s\n", "panels", "unknowns", "band", "dense",
                 "block", "reference", "d/ref", "b/ref", "bare LU", "step dense", "step block", "step ref", "d/ref", "b/ref",
                 "solves per step, iterations per solve, refactorised, probe max, fallbacks, solution difference, rest difference (ref vs block)");
     for (int p : panels) {
-      const SequenceRow r = measureSequence(p, seq_sections, 0.01 / seq_sections, refactor_iterations);
+      const SequenceRow r = measureSequence(p, seq_sections, 0.01 / seq_sections, refactor_iterations, contour_points);
       std::printf("%7d %8d %5d | %8.4fs %8.4fs %8.4fs %6.2f %6.2f | %8.4fs | %8.4fs %8.4fs %8.4fs %6.2f %6.2f | %ld, %.2f, %ld of %d, %d, %ld, %.2g, %.2g\n",
                   r.panels, r.unknowns, r.band, r.dense, r.block, r.refd, r.dense / r.refd, r.block / r.refd, r.lu, r.step_dense,
                   r.step_block, r.step_ref, r.step_dense / r.step_ref, r.step_block / r.step_ref, r.solves_per_step,

@@ -232,7 +232,7 @@ void scatterCoefficient(cplx c, int part, NodeKind k, Unknown&& unknown, Known&&
 namespace {
 // Where each node's phi and psi coefficients of a row go: t >= 0 the unknowns' row buffer at t,
 // t < 0 the known values' row buffer at -t - 1; on_c: a wall node, whose known psi also adds to the
-// wall constant's column c. Rows are filled contiguously (row-major), then stored column-major.
+// wall constant's column c.
 struct RowTargets {
   std::vector<int> phi, psi;
   std::vector<unsigned char> on_c;
@@ -256,13 +256,10 @@ void scatterRow(const cplx* row, std::size_t n, int part, const RowTargets& t, d
     }
   }
 }
-// Rows are assembled into row-major matrices (a row's coefficients are contiguous writes), then
-// copied into the column-major ones. Stored row by row into the column-major matrix, every
-// coefficient was a write to another cache line of a matrix of megabytes. (Measured, 400 panels,
-// the sections interleaved with dense solvers as bench_boundary_solve --sequence runs them: tiles of
-// rows stored column by column, or kept per-thread row buffers, were slower than these temporaries,
-// by the page faults of the members' first touch on this machine.)
-using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+// A row is scattered into contiguous buffers, then copied into the column-major matrices (scattered
+// entry by entry there, through the kinds and index maps, it was most of the block path's assembly).
+// No matrix-sized temporaries: fresh megabytes per section are page faults, costly on this machine
+// (measured, 400 panels: row-major temporaries copied whole were ~2-5 ms slower a section).
 }  // namespace
 
 std::shared_ptr<const CauchySolver::FixedBlock> CauchySolver::fixedBlock(const Domain& d) {
@@ -628,7 +625,9 @@ void CauchySolver::assembleDense() {
   const std::size_t n = d_.size();
   const int m = m_;
   const auto nk = static_cast<Eigen::Index>(known_.size());
-  RowMajor A = RowMajor::Zero(m, m), bk = RowMajor::Zero(m, nk);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, m);
+  b_known_ = Eigen::MatrixXd::Zero(m, nk);
+  std::vector<double> ua(static_cast<std::size_t>(m)), ka(static_cast<std::size_t>(nk));
   RowTargets t;
   t.phi.resize(n), t.psi.resize(n), t.on_c.resize(n), t.c = col_c_;
   {
@@ -660,9 +659,11 @@ void CauchySolver::assembleDense() {
     }
     // M f = (Mr + i Mi)(phi + i psi): real part Mr phi - Mi psi, imaginary part Mi phi + Mr psi; walls:
     // the known part of psi added to C.
-    scatterRow(row.data(), n, eq_part_[e], t, A.row(e).data(), bk.row(e).data());
+    std::fill(ua.begin(), ua.end(), 0.0), std::fill(ka.begin(), ka.end(), 0.0);
+    scatterRow(row.data(), n, eq_part_[e], t, ua.data(), ka.data());
+    A.row(e) = Eigen::Map<const Eigen::RowVectorXd>(ua.data(), m);
+    b_known_.row(e) = Eigen::Map<const Eigen::RowVectorXd>(ka.data(), nk);
   }
-  b_known_ = bk;
   lu_.compute(A);
 }
 
@@ -687,7 +688,9 @@ bool CauchySolver::assembleWithBlock(std::shared_ptr<const FixedBlock> blk) {
   std::vector<int> kcol_phi(n, -1), kcol_psi(n, -1);
   for (std::size_t q = 0; q < known_.size(); ++q) (known_[q].second ? kcol_psi : kcol_phi)[static_cast<std::size_t>(known_[q].first)] = static_cast<int>(q);
   const auto nk = static_cast<Eigen::Index>(known_.size());
-  RowMajor bk = RowMajor::Zero(m_, nk);
+  b_known_ = Eigen::MatrixXd::Zero(m_, nk);
+  a_fb_ = Eigen::MatrixXd::Zero(nf, nb), a_bb_ = Eigen::MatrixXd::Zero(nb, nb), a_bf_ = Eigen::MatrixXd::Zero(nb, nf);
+  std::vector<double> kn(static_cast<std::size_t>(nk));
   // The band's rows in full, as the dense path's: unknowns to [F | B] of the row buffer.
   {
     RowTargets t;
@@ -703,13 +706,16 @@ bool CauchySolver::assembleWithBlock(std::shared_ptr<const FixedBlock> blk) {
     std::vector<cplx> row(n);
     RowWork ws;
     inverseSteps(d_.z, true, ws);
-    RowMajor ub = RowMajor::Zero(nb, nf + nb);
+    std::vector<double> ub(static_cast<std::size_t>(nf + nb));
     for (Eigen::Index r = 0; r < nb; ++r) {
       const int e = b_idx_[static_cast<std::size_t>(r)];
       cauchyRow(d_.z, static_cast<std::size_t>(eq_node_[static_cast<std::size_t>(e)]), row, ws);
-      scatterRow(row.data(), n, eq_part_[static_cast<std::size_t>(e)], t, ub.row(r).data(), bk.row(e).data());
+      std::fill(ub.begin(), ub.end(), 0.0), std::fill(kn.begin(), kn.end(), 0.0);
+      scatterRow(row.data(), n, eq_part_[static_cast<std::size_t>(e)], t, ub.data(), kn.data());
+      a_bf_.row(r) = Eigen::Map<const Eigen::RowVectorXd>(ub.data(), nf);
+      a_bb_.row(r) = Eigen::Map<const Eigen::RowVectorXd>(ub.data() + nf, nb);
+      b_known_.row(e) = Eigen::Map<const Eigen::RowVectorXd>(kn.data(), nk);
     }
-    a_bf_ = ub.leftCols(nf), a_bb_ = ub.rightCols(nb);
   }
   // The fixed rows: the band's elements (from the arc's last node round to its first) and the
   // block's end parts into the band's nodes; the arc's inner nodes from the block.
@@ -733,7 +739,7 @@ bool CauchySolver::assembleWithBlock(std::shared_ptr<const FixedBlock> blk) {
     }
     RowWork ws;
     inverseSteps(zc, false, ws);
-    RowMajor fb = RowMajor::Zero(nf, nb);
+    std::vector<double> fb(static_cast<std::size_t>(nb));
     for (Eigen::Index r = 0; r < nf; ++r) {
       const int k = blk->f_node[static_cast<std::size_t>(r)];
       if (k >= 0) {
@@ -744,13 +750,13 @@ bool CauchySolver::assembleWithBlock(std::shared_ptr<const FixedBlock> blk) {
       }
       row.front() += blk->end_last[static_cast<std::size_t>(r)];
       row.back() += blk->end_first[static_cast<std::size_t>(r)];
-      double* kn = bk.row(f_idx_[static_cast<std::size_t>(r)]).data();
-      scatterRow(row.data(), nc, blk->f_part[static_cast<std::size_t>(r)], t, fb.row(r).data(), kn);
+      std::fill(fb.begin(), fb.end(), 0.0), std::fill(kn.begin(), kn.end(), 0.0);
+      scatterRow(row.data(), nc, blk->f_part[static_cast<std::size_t>(r)], t, fb.data(), kn.data());
       for (std::size_t q = 0; q < kq.size(); ++q) kn[kq[q]] = blk->b_fk(r, static_cast<Eigen::Index>(q));
+      a_fb_.row(r) = Eigen::Map<const Eigen::RowVectorXd>(fb.data(), nb);
+      b_known_.row(f_idx_[static_cast<std::size_t>(r)]) = Eigen::Map<const Eigen::RowVectorXd>(kn.data(), nk);
     }
-    a_fb_ = fb;
   }
-  b_known_ = bk;
   const Eigen::VectorXd cf = blk->col_abs + a_bf_.cwiseAbs().colwise().sum().transpose();
   const Eigen::VectorXd cb = (a_fb_.cwiseAbs().colwise().sum() + a_bb_.cwiseAbs().colwise().sum()).transpose();
   norm1_ = std::max(nf > 0 ? cf.maxCoeff() : 0.0, nb > 0 ? cb.maxCoeff() : 0.0);
