@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <fmt/format.h>
 
 #include "solver/common/checkpoint.hpp"
@@ -373,6 +374,14 @@ void ShipDriver::step() {
   for (int k = 0; k < 4; ++k)
     if (!spec_.free[static_cast<std::size_t>(k)]) q1(k) = q0(k), vp(k) = v0(k);
   applyPrescribed(t_ + dt, q1, vp);
+  // Past 90 deg of roll or pitch the planes' sections are not a floating ship's: a diverged (or
+  // capsized) run, stopped here rather than carried on to overflow.
+  constexpr double kRightAngle = 0.5 * std::numbers::pi;
+  if (std::abs(q1(Roll)) > kRightAngle || std::abs(q1(Pitch)) > kRightAngle)
+    throw NumericalFault(fmt::format("roll {:.1f} deg, pitch {:.1f} deg: beyond 90 deg the run has diverged or capsized",
+                                     q1(Roll) * 180 / std::numbers::pi, q1(Pitch) * 180 / std::numbers::pi),
+                         "reduce numerics.dt; a viscous run whose hull drifts in sway diverges (README, viscous stations)", -1,
+                         steps_ + 1, t_ + dt);
   const double lever_step = -spec_.speed * dt;  // a plane's lever at the end of the step
   const long n = static_cast<long>(stations_.size());
   std::vector<std::exception_ptr> errors(stations_.size());

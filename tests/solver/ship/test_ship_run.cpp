@@ -212,3 +212,23 @@ TEST(ShipDriver, RejectsBadSpecs) {
   s.model.calm.heel = 0.1;
   EXPECT_THROW(ShipDriver(s.model, d, quasiStatic()), InputError);
 }
+
+// A run whose roll passes 90 deg stops with a NumericalFault naming the step, instead of overflowing
+// (a diverged viscous decay once ran on to 1e75 deg without a word): here a prescribed roll of 178 deg/s.
+TEST(ShipDriver, RollBeyondARightAngleIsANumericalFault) {
+  Floating s = defaultHull(false);
+  DriverSpec d;
+  d.stations = 10;
+  d.dt = 0.01;
+  d.free = {false, false, false, false};
+  d.prescribed[Roll] = [](double t) { return DofState{std::numbers::pi * t / 1.01, std::numbers::pi / 1.01, 0}; };
+  ShipDriver drv(s.model, d, quasiStatic(false));
+  long steps = 0;
+  try {
+    for (; steps < 100; ++steps) drv.step();
+    FAIL() << "no fault within 100 steps";
+  } catch (const NumericalFault& f) {
+    EXPECT_NE(std::string(f.what()).find("beyond 90 deg"), std::string::npos) << f.what();
+  }
+  EXPECT_EQ(steps, 50);  // 50 steps to t = 0.50 s; roll passes pi / 2 at t = 0.505 s, in the next
+}
