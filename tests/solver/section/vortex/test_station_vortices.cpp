@@ -223,14 +223,10 @@ TEST(StationVortices, PopulationControlKeepsKelvinAndBoundsTheWallLayer) {
   EXPECT_GT(now.blobs, 0u);
 }
 
-// The wall vorticity (friction and the viscous wall term) against a known field: blobs of core 5 mm on a
-// 1 mm lattice filling a layer of uniform vorticity omega0 = 10 1/s, 0.06 m thick, under the flat bottom
-// of a box section (B 0.4 m, d 0.2 m), from 0.15 m to port to 0.15 m to starboard. At the bottom's panel
-// midpoints within 0.1 m of the centre the wall vorticity is omega0: the same-sign mirror images give it
-// within 1 % (the lattice and the layer's edges 10 cores away); the one-sided kernel sum alone reads
-// omega0 / 2 there (the half of each core inside the body), which fails this test.
-TEST(StationVortices, WallVorticityOfAUniformLayerAtAFlatWall) {
-  const Contour body = rectangleSection(0.40, 0.20, 0.0, 0.05);
+namespace {
+
+// The box section (B 0.4 m, d 0.2 m) of the wall-vorticity tests in its 1 m deep tank.
+FlowSpec boxTankFlowSpec() {
   FlowSpec f;
   f.domain.depth = 1.0;
   f.domain.half_length = 3.0;
@@ -240,6 +236,20 @@ TEST(StationVortices, WallVorticityOfAUniformLayerAtAFlatWall) {
   f.domain.fs_growth = 1.15;
   f.domain.closure_dx_max = 0.2;
   f.beach = {1.0, 6.0};
+  return f;
+}
+
+}  // namespace
+
+// The wall vorticity (friction and the viscous wall term) against a known field: blobs of core 5 mm on a
+// 1 mm lattice filling a layer of uniform vorticity omega0 = 10 1/s, 0.06 m thick, under the flat bottom
+// of a box section (B 0.4 m, d 0.2 m), from 0.15 m to port to 0.15 m to starboard. At the bottom's panel
+// midpoints within 0.1 m of the centre the wall vorticity is omega0: the same-sign mirror images give it
+// within 1 % (the lattice and the layer's edges 10 cores away); the one-sided kernel sum alone reads
+// omega0 / 2 there (the half of each core inside the body), which fails this test.
+TEST(StationVortices, WallVorticityOfAUniformLayerAtAFlatWall) {
+  const Contour body = rectangleSection(0.40, 0.20, 0.0, 0.05);
+  const FlowSpec f = boxTankFlowSpec();
   const double core = 0.005, a = 0.001, omega0 = 10.0;
   auto vort = std::make_shared<vortex::StationVortices>(1e-6, core, 1000, 1);
   vort->setCentre({0, -0.1});
@@ -270,15 +280,7 @@ TEST(StationVortices, WallVorticityOfAUniformLayerAtAFlatWall) {
 // bit. Seeded blobs from the wall layer out to 60 cores, of both signs.
 TEST(StationVortices, WallVorticityIsTheFullLoopsSumToTheBit) {
   const Contour body = rectangleSection(0.40, 0.20, 0.0, 0.05);
-  FlowSpec f;
-  f.domain.depth = 1.0;
-  f.domain.half_length = 3.0;
-  f.domain.body_panels = 80;
-  f.domain.fs_dx = 0.05;
-  f.domain.fs_dx_near = 0.01;
-  f.domain.fs_growth = 1.15;
-  f.domain.closure_dx_max = 0.2;
-  f.beach = {1.0, 6.0};
+  const FlowSpec f = boxTankFlowSpec();
   const double core = 0.005;
   auto vort = std::make_shared<vortex::StationVortices>(1e-6, core, 1000, 1);
   vort->setCentre({0, -0.1});
