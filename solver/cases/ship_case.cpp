@@ -371,6 +371,7 @@ public:
     ds.share = placement_.share;
     ds.max_blobs = static_cast<std::size_t>(std::max(case_.max_blobs, 0));
     if (case_.shallow_water_outer && case_.depth > 0) ds.outer_flow_depth = case_.depth, ds.rho = ci().rho;
+    ds.outer_flow_planes_radiate = case_.station_model == "flow";  // a quasi-static plane has no free surface
     ds.piercing_only = case_.station_model == "flow";  // the section flow has one body piercing the surface
     setPmm(ds, case_.pmm_lpp > 0 ? case_.pmm_lpp : h.waterline_length, case_.pmm_draft > 0 ? case_.pmm_draft : -h.lowest_z_earth);
     if (waves()) {

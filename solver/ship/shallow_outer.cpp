@@ -104,7 +104,7 @@ std::vector<double> depthModesPressure(const std::vector<double>& x, const std::
 
 ShallowWaterOuter shallowWaterOuter(const std::vector<double>& x, const std::vector<double>& area,
                                     const std::vector<double>& breadth, double speed, double depth, double gravity,
-                                    double rho, bool depth_modes) {
+                                    double rho, bool depth_modes, bool planes_radiate) {
   if (x.size() < 3 || area.size() != x.size() || breadth.size() != x.size())
     throw InputError("shallow-water outer flow", "needs at least 3 sections with an area and a breadth each");
   if (!(speed > 0) || !(depth > 0)) throw InputError("shallow-water outer flow", "needs a forward speed and a finite depth");
@@ -123,7 +123,7 @@ ShallowWaterOuter shallowWaterOuter(const std::vector<double>& x, const std::vec
     double outer = k > 0 ? -q / (2 * std::numbers::pi * depth * std::sqrt(k)) * pv[i]
                                : -q * slope / (2 * depth * std::sqrt(-k));
     outer += q * modes[i];
-    const double plane = -q * slope / (2 * depth * f);
+    const double plane = planes_radiate ? -q * slope / (2 * depth * f) : 0.0;
     out.x.push_back(0.5 * (x[i] + x[i + 1]));
     out.force.push_back((outer - plane) * 0.5 * (breadth[i] + breadth[i + 1]));
   }

@@ -58,9 +58,10 @@ double depthModesKernel(double x, double depth);
 std::vector<double> depthModesPressure(const std::vector<double>& x, const std::vector<double>& area, double depth);
 
 // The outer-flow heave force per length at the midpoints of the grid x (area S and breadth B at its
-// nodes, calm pose; depth_modes false: Tuck's depth-averaged flow alone); InputError when |1 - F^2| < 0.05 (the linear outer flow is singular at F = 1).
+// nodes, calm pose; depth_modes false: Tuck's depth-averaged flow alone; planes_radiate false: planes
+// without a free surface, which hold no far field of their own, so p_plane is not subtracted); InputError when |1 - F^2| < 0.05 (the linear outer flow is singular at F = 1).
 ShallowWaterOuter shallowWaterOuter(const std::vector<double>& x, const std::vector<double>& area,
                                     const std::vector<double>& breadth, double speed, double depth, double gravity,
-                                    double rho, bool depth_modes = true);
+                                    double rho, bool depth_modes = true, bool planes_radiate = true);
 
 }  // namespace ssfsrvm::ship

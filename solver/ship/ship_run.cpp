@@ -164,7 +164,8 @@ ShipDriver::ShipDriver(ShipModel model, DriverSpec spec, StationFactory factory)
       }
       xs.push_back(x), area.push_back(a), breadth.push_back(b);
     }
-    outer_ = shallowWaterOuter(xs, area, breadth, spec_.speed, spec_.outer_flow_depth, spec_.gravity, spec_.rho);
+    outer_ = shallowWaterOuter(xs, area, breadth, spec_.speed, spec_.outer_flow_depth, spec_.gravity, spec_.rho, true,
+                               spec_.outer_flow_planes_radiate);
   }
   if (spec_.speed > 0) {
     PlaneSpec ps;

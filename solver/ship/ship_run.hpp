@@ -115,6 +115,9 @@ struct DriverSpec {
   // sectional heave force from the calm-pose sections added to every plane's loads. 0: none.
   double outer_flow_depth = 0;  // m
   double rho = 1000;            // kg/m^3, for that force
+  // Whether the planes hold their own far field (flow stations' long waves, subtracted from the outer
+  // flow: the composite's common part); quasi-static stations have none and get the outer flow whole.
+  bool outer_flow_planes_radiate = true;
 };
 
 struct ActiveStation {
