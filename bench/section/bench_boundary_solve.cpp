@@ -17,6 +17,7 @@
 #include <ctime>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <numbers>
 #include <random>
@@ -247,6 +248,50 @@ SequenceRow measureSequence(int panels, int sections, double dr, int refactor_it
   }
   r.step_dense /= sections, r.step_block /= sections, r.step_ref /= sections;
   return r;
+}
+
+// A plane's station steps (the sequence of --sequence) pass by pass: the fresh dense LU on the default
+// layout and the reference path alternately, a whole pass of 20 sections each, so that each variant's
+// allocations follow one another as in a ship run of that variant (interleaved section by section, the
+// allocator's returns and re-faults of one variant's matrices fall on the other's). Also for a profiler
+// (P_ONLY_REFERENCE=1: the reference passes only).
+int alonePasses(int panels, int sections, int passes, int contour_points) {
+  FlowSpec f = spec(panels);
+  f.domain.fs_fixed_from = 0.2 + 2 * f.domain.fs_dx_near;
+  f.reference_solve = true;
+  FlowSpec fd = f;
+  fd.domain.fs_fixed_from = 0, fd.reference_solve = false;
+  std::vector<Contour> secs;
+  for (int k = 0; k <= sections; ++k) secs.push_back(circleSection(0.2 - 0.01 / sections * (sections - k), 0, contour_points));
+  const bool only_ref = std::getenv("P_ONLY_REFERENCE") != nullptr;
+  double best_ref = 1e300, best_dense = 1e300;
+  std::vector<double> ref_passes, dense_passes;
+  auto pass = [&](bool ref) {
+    double total = 0;
+    std::unique_ptr<SectionFlow> prev = std::make_unique<SectionFlow>(&secs.front(), ref ? f : fd);
+    for (int k = 1; k <= sections; ++k) {
+      const double t0 = cpuSeconds();
+      auto flow = std::make_unique<SectionFlow>(&secs[static_cast<std::size_t>(k)], ref ? f : fd, nullptr,
+                                                ref ? prev->reference() : nullptr);
+      Eigen::VectorXd eta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(flow->surfaceSize())), phi = eta;
+      for (Eigen::Index i = 0; i < eta.size(); ++i) eta(i) = 1e-3 * std::sin(3.0 * flow->surfaceY(static_cast<std::size_t>(i)));
+      (void)flow->evaluate(0, eta, phi, Vec3d(0.01, 0, 0.1));
+      stepSurfaceRk4(*flow, 0, 0.01, eta, phi, [](double) { return Vec3d(0.01, 0, 0.1); });
+      total += cpuSeconds() - t0;
+      prev = std::move(flow);
+    }
+    return total / sections;
+  };
+  for (int p = 0; p < passes; ++p) {
+    if (!only_ref) dense_passes.push_back(pass(false)), best_dense = std::min(best_dense, dense_passes.back());
+    ref_passes.push_back(pass(true)), best_ref = std::min(best_ref, ref_passes.back());
+  }
+  std::printf("%d panels, %d sections, %d passes each, CPU s per step: dense (default layout) best %.4f [", panels, sections, passes, best_dense);
+  for (double v : dense_passes) std::printf(" %.4f", v);
+  std::printf(" ], reference best %.4f [", best_ref);
+  for (double v : ref_passes) std::printf(" %.4f", v);
+  std::printf(" ], ratio of the bests %.2f\n", best_dense / best_ref);
+  return 0;
 }
 
 // The sections a plane is given, and the CPU time of the stations' calls.
@@ -588,6 +633,7 @@ int forwardSpeedCase(const std::string& file, const std::vector<std::string>& se
 
 int main(int argc, char** argv) {
   bool json = false, reuse = false, sequence = false;
+  int profile_passes = 0;
   int seq_sections = 20, refactor_iterations = CauchySolver::kRefactorIterations, contour_points = 2048;
   std::vector<int> panels;
   std::string case_file;
@@ -597,6 +643,7 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--json") == 0) json = true;
     else if (std::strcmp(argv[i], "--reuse") == 0) reuse = true;
     else if (std::strcmp(argv[i], "--sequence") == 0) sequence = true;
+    else if (std::strcmp(argv[i], "--alone") == 0 && i + 1 < argc) profile_passes = std::atoi(argv[++i]);
     else if (std::strcmp(argv[i], "--sections") == 0 && i + 1 < argc) seq_sections = std::atoi(argv[++i]);
     else if (std::strcmp(argv[i], "--refactor-iterations") == 0 && i + 1 < argc) refactor_iterations = std::atoi(argv[++i]);
     else if (std::strcmp(argv[i], "--contour-points") == 0 && i + 1 < argc) contour_points = std::atoi(argv[++i]);
@@ -607,7 +654,7 @@ int main(int argc, char** argv) {
     else if (std::atoi(argv[i]) > 0) panels.push_back(std::atoi(argv[i]));
     else {
       std::fprintf(stderr, "bench_boundary_solve: unknown argument '%s' (panel counts, --json, --reuse, --sequence, --sections K, "
-                   "--refactor-iterations N, --contour-points N, --case FILE, --set key=value, --steps N, --planes K)\n", argv[i]);
+                   "--refactor-iterations N, --contour-points N, --alone PASSES, --case FILE, --set key=value, --steps N, --planes K)\n", argv[i]);
       return 2;
     }
   }
@@ -617,6 +664,10 @@ int main(int argc, char** argv) {
       return 2;
     }
     return forwardSpeedCase(case_file, sets, steps, planes);
+  }
+  if (profile_passes > 0) {
+    for (int p : panels.empty() ? std::vector<int>{80, 400} : panels) alonePasses(p, seq_sections, profile_passes, contour_points);
+    return 0;
   }
   if (sequence) {
     if (panels.empty()) panels = {80, 200, 400};

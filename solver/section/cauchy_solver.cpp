@@ -1,6 +1,7 @@
 #include "solver/section/cauchy_solver.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
@@ -90,6 +91,16 @@ void elementRow(const cplx* z, std::size_t n, bool closed, cplx z0, std::ptrdiff
   if (closed) row[0] = cplx(ws.xr[0] + ws.yr[n - 1], ws.xi[0] + ws.yi[n - 1]);
   for (std::size_t j = 1; j + 1 < n; ++j) row[j] = cplx(ws.yr[j - 1] + ws.xr[j], ws.yi[j - 1] + ws.xi[j]);
   if (n > 1) row[n - 1] = closed ? cplx(ws.yr[n - 2] + ws.xr[n - 1], ws.yi[n - 2] + ws.xi[n - 1]) : cplx(ws.yr[n - 2], ws.yi[n - 2]);
+}
+
+// The row's sum but for entry i (the rigid mode) as one vectorised sum, for the band rows of the
+// block paths (the dense path keeps cauchyRow's sequential sum and its bits).
+SSFSRVM_CAUCHY_CLONES cplx sumBut(const cplx* row, std::size_t n, std::size_t i) {
+  const double* p = reinterpret_cast<const double*>(row);
+  double re = 0, im = 0;
+#pragma omp simd reduction(+ : re, im)
+  for (std::size_t j = 0; j < n; ++j) re += p[2 * j], im += p[2 * j + 1];
+  return cplx(re, im) - row[i];
 }
 
 void cauchyRow(const std::vector<cplx>& z, std::size_t i, std::vector<cplx>& row, RowWork& ws) {
@@ -240,6 +251,25 @@ struct RowTargets {
 };
 
 // scatterCoefficient over a whole row: the same values and, per entry, the same additions in the same order.
+// The same into rows that are not cleared first (the block paths' band and fixed rows): every
+// unknown but the wall constant is one node's, so its entry is assigned; the constant's is summed.
+void scatterRowAssign(const cplx* row, std::size_t n, int part, const RowTargets& t, double* __restrict u, double* __restrict kn) {
+  if (t.c >= 0) u[t.c] = 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double re = row[j].real(), im = row[j].imag();
+    const double cphi = part == 0 ? re : im;
+    const double cpsi = part == 0 ? -im : re;
+    const int tp = t.phi[j], ts = t.psi[j];
+    (tp >= 0 ? u[tp] : kn[-tp - 1]) = cphi;
+    if (ts >= 0) {
+      u[ts] = cpsi;
+    } else {
+      kn[-ts - 1] = cpsi;
+      if (t.on_c[j] && t.c >= 0) u[t.c] += cpsi;
+    }
+  }
+}
+
 void scatterRow(const cplx* row, std::size_t n, int part, const RowTargets& t, double* __restrict u, double* __restrict kn) {
   for (std::size_t j = 0; j < n; ++j) {
     const double re = row[j].real(), im = row[j].imag();
@@ -329,6 +359,60 @@ bool CauchySolver::fits(const FixedBlock& blk, const Domain& d) {
   return true;
 }
 
+namespace {
+// Freed buffers of the band's matrices, per thread, reused by the next solver: fresh megabytes are
+// page faults, costly on this machine (the 400-panel changed section's solver allocates ~7 MB).
+constexpr std::size_t kPooledBuffers = 3;
+struct BufferPool {
+  std::vector<std::vector<double>> free;
+  ~BufferPool() { gone = true; }
+  static thread_local bool gone;
+};
+thread_local bool BufferPool::gone = false;
+thread_local BufferPool buffer_pool;
+}  // namespace
+
+CauchySolver::PooledRows& CauchySolver::PooledRows::operator=(PooledRows&& o) noexcept {
+  if (this != &o) {
+    release();
+    buf_ = std::move(o.buf_), rows_ = o.rows_, cols_ = o.cols_;
+    o.rows_ = o.cols_ = 0;
+  }
+  return *this;
+}
+
+void CauchySolver::PooledRows::reset(Eigen::Index rows, Eigen::Index cols, bool zero) {
+  release();
+  const auto n = static_cast<std::size_t>(rows * cols);
+  if (!BufferPool::gone) {
+    // The smallest free buffer that holds n values.
+    auto& f = buffer_pool.free;
+    std::size_t best = f.size();
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (f[i].capacity() >= n && (best == f.size() || f[i].capacity() < f[best].capacity())) best = i;
+    if (best < f.size()) buf_ = std::move(f[best]), f.erase(f.begin() + static_cast<std::ptrdiff_t>(best));
+  }
+  if (zero) buf_.assign(n, 0.0);
+  else buf_.resize(n);
+  rows_ = rows, cols_ = cols;
+}
+
+void CauchySolver::PooledRows::release() {
+  rows_ = cols_ = 0;
+  if (buf_.capacity() == 0) return;
+  if (!BufferPool::gone) {
+    auto& f = buffer_pool.free;
+    if (f.size() < kPooledBuffers) {
+      f.push_back(std::move(buf_));
+    } else if (!f.empty()) {
+      // Keep the largest: drop the smallest of the pool and this one.
+      auto small = std::min_element(f.begin(), f.end(), [](const auto& a, const auto& b) { return a.capacity() < b.capacity(); });
+      if (small->capacity() < buf_.capacity()) *small = std::move(buf_);
+    }
+  }
+  buf_ = std::vector<double>();
+}
+
 CauchySolver::CauchySolver(const Domain& domain) : d_(domain) {
   index();
   assembleDense();
@@ -362,7 +446,8 @@ CauchySolver::CauchySolver(const Domain& domain, std::shared_ptr<const FixedBloc
     for (Eigen::Index i = 0; i < g.rows(); ++i) g(i, 0) = std::sin(0.7 * static_cast<double>(i) + 0.3) + 0.25;
     long iterations = 0;
     double first = 1;
-    const bool ok = schurIterate(g, x, iterations, &first);
+    // Stopped at the limit: a probe that has not converged by then is refused either way.
+    const bool ok = schurIterate(g, x, iterations, &first, std::max(refactor_iterations, 1));
     probe_iterations_ = static_cast<int>(iterations);
     if (ok && iterations <= refactor_iterations && first < 0.5) {
       // ||A^-1|| <= ||A_ref^-1|| / (1 - rho) (Neumann), with rho from the probe (an estimate, as the
@@ -453,12 +538,76 @@ Eigen::MatrixXd skinnyProduct(const Eigen::MatrixXd& a, const Eigen::MatrixXd& x
   skinnyKernel(a.data(), a.rows(), a.cols(), x.data(), x.cols(), y.data());
   return y;
 }
+
+// y = A x with A row-major (n x m, row stride lda), x column-major (m x c): each row of A read once
+// for up to four columns of x (dot products; the rows are where the assembly writes them).
+template <int C>
+__attribute__((always_inline)) inline void rowDots(const double* __restrict a, std::ptrdiff_t n, std::ptrdiff_t m, std::ptrdiff_t lda,
+                    const double* __restrict x, double* __restrict y) {
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const double* __restrict ai = a + i * lda;
+    double s[C] = {};
+    if constexpr (C == 1) {
+      double s0 = 0;
+#pragma omp simd reduction(+ : s0)
+      for (std::ptrdiff_t j = 0; j < m; ++j) s0 += ai[j] * x[j];
+      s[0] = s0;
+    } else if constexpr (C == 2) {
+      double s0 = 0, s1 = 0;
+#pragma omp simd reduction(+ : s0, s1)
+      for (std::ptrdiff_t j = 0; j < m; ++j) s0 += ai[j] * x[j], s1 += ai[j] * x[m + j];
+      s[0] = s0, s[1] = s1;
+    } else if constexpr (C == 3) {
+      double s0 = 0, s1 = 0, s2 = 0;
+#pragma omp simd reduction(+ : s0, s1, s2)
+      for (std::ptrdiff_t j = 0; j < m; ++j) s0 += ai[j] * x[j], s1 += ai[j] * x[m + j], s2 += ai[j] * x[2 * m + j];
+      s[0] = s0, s[1] = s1, s[2] = s2;
+    } else {
+      double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+#pragma omp simd reduction(+ : s0, s1, s2, s3)
+      for (std::ptrdiff_t j = 0; j < m; ++j)
+        s0 += ai[j] * x[j], s1 += ai[j] * x[m + j], s2 += ai[j] * x[2 * m + j], s3 += ai[j] * x[3 * m + j];
+      s[0] = s0, s[1] = s1, s[2] = s2, s[3] = s3;
+    }
+    for (int k = 0; k < C; ++k) y[k * n + i] = s[k];
+  }
+}
+
+SSFSRVM_CAUCHY_CLONES void rowKernel(const double* __restrict a, std::ptrdiff_t n, std::ptrdiff_t m, std::ptrdiff_t lda,
+                                     const double* __restrict x, std::ptrdiff_t c, double* __restrict y) {
+  std::ptrdiff_t k = 0;
+  for (; k + 4 <= c; k += 4) rowDots<4>(a, n, m, lda, x + k * m, y + k * n);
+  switch (c - k) {
+    case 3: rowDots<3>(a, n, m, lda, x + k * m, y + k * n); break;
+    case 2: rowDots<2>(a, n, m, lda, x + k * m, y + k * n); break;
+    case 1: rowDots<1>(a, n, m, lda, x + k * m, y + k * n); break;
+    default: break;
+  }
+}
+
+// A block of columns [c0, c0 + cols) of a row-major matrix times x.
+template <class M>
+Eigen::MatrixXd rowProduct(const M& a, Eigen::Index c0, Eigen::Index cols, const Eigen::MatrixXd& x) {
+  Eigen::MatrixXd y(a.rows(), x.cols());
+  rowKernel(a.data() + c0, a.rows(), cols, a.cols(), x.data(), x.cols(), y.data());
+  return y;
+}
+template <class M>
+Eigen::MatrixXd rowProduct(const M& a, const Eigen::MatrixXd& x) {
+  return rowProduct(a, 0, a.cols(), x);
+}
+
+
 }  // namespace
 
 Eigen::MatrixXd CauchySolver::schurProduct(const Eigen::MatrixXd& v) const {
   // S v = A_BB v - A_BF A_FF^-1 A_FB v, never formed (forming it is the O(n_F^2 n_B) cost avoided).
-  const Eigen::MatrixXd u = skinnyProduct(block_->inv, skinnyProduct(a_fb_, v));
-  return skinnyProduct(a_bb_, v) - skinnyProduct(a_bf_, u);
+  // One pass over the band's rows [A_BF | A_BB] with [-u; v] stacked.
+  const Eigen::Index nf = a_fb_.rows();
+  const Eigen::MatrixXd u = skinnyProduct(block_->inv, rowProduct(a_fb_, v));
+  Eigen::MatrixXd uv(nf + v.rows(), v.cols());
+  uv.topRows(nf) = -u, uv.bottomRows(v.rows()) = v;
+  return rowProduct(a_b_, uv);
 }
 
 Eigen::MatrixXd CauchySolver::precondition(const Eigen::MatrixXd& v) const {
@@ -474,7 +623,7 @@ void CauchySolver::prepareAsReference() {
   if (block_ && !ref_ && lu_s_.rows() > 0 && s_inv_.size() == 0) s_inv_ = lu_s_.inverse().cast<float>();
 }
 
-bool CauchySolver::schurIterate(const Eigen::MatrixXd& g, Eigen::MatrixXd& x, long& iterations, double* first) const {
+bool CauchySolver::schurIterate(const Eigen::MatrixXd& g, Eigen::MatrixXd& x, long& iterations, double* first, long limit) const {
   // GMRES on S x = g, right-preconditioned by S_ref^-1 (the reference's LU), modified Gram-Schmidt and
   // Givens rotations, restarted from the true residual until that is below kReferenceTol ||g|| in
   // every column. The columns are independent problems iterated side by side, their products with S
@@ -549,7 +698,7 @@ bool CauchySolver::schurIterate(const Eigen::MatrixXd& g, Eigen::MatrixXd& x, lo
         k.e(j + 1) = -k.sn(j) * e0, k.e(j) = k.cs(j) * e0;
         k.j = j + 1;
         if (first && cycle == 0 && j == 0 && act[q] == 0) *first = std::abs(k.e(1)) / k.e.head(2).norm();
-        if (!(std::abs(k.e(j + 1)) > target(act[q])) || k.j == kGmresDepth) k.running = false;
+        if (!(std::abs(k.e(j + 1)) > target(act[q])) || k.j == kGmresDepth || (limit > 0 && iterations >= limit)) k.running = false;
       }
     }
     Eigen::MatrixXd u(nb, static_cast<Eigen::Index>(run.size()));
@@ -568,6 +717,7 @@ bool CauchySolver::schurIterate(const Eigen::MatrixXd& g, Eigen::MatrixXd& x, lo
       done = done && rn <= target(c);
     }
     if (done) return true;
+    if (limit > 0 && iterations >= limit) return false;
   }
   return false;
 }
@@ -688,9 +838,10 @@ bool CauchySolver::assembleWithBlock(std::shared_ptr<const FixedBlock> blk) {
   std::vector<int> kcol_phi(n, -1), kcol_psi(n, -1);
   for (std::size_t q = 0; q < known_.size(); ++q) (known_[q].second ? kcol_psi : kcol_phi)[static_cast<std::size_t>(known_[q].first)] = static_cast<int>(q);
   const auto nk = static_cast<Eigen::Index>(known_.size());
-  b_known_ = Eigen::MatrixXd::Zero(m_, nk);
-  a_fb_ = Eigen::MatrixXd::Zero(nf, nb), a_bb_ = Eigen::MatrixXd::Zero(nb, nb), a_bf_ = Eigen::MatrixXd::Zero(nb, nf);
-  std::vector<double> kn(static_cast<std::size_t>(nk));
+  // Every entry of a row is one node's (but the wall constant's): assigned by scatterRowAssign, the
+  // rows are not cleared first.
+  bk_.reset(m_, nk, false);
+  a_fb_.reset(nf, nb, false), a_b_.reset(nb, nf + nb, false);
   // The band's rows in full, as the dense path's: unknowns to [F | B] of the row buffer.
   {
     RowTargets t;
@@ -706,15 +857,12 @@ bool CauchySolver::assembleWithBlock(std::shared_ptr<const FixedBlock> blk) {
     std::vector<cplx> row(n);
     RowWork ws;
     inverseSteps(d_.z, true, ws);
-    std::vector<double> ub(static_cast<std::size_t>(nf + nb));
     for (Eigen::Index r = 0; r < nb; ++r) {
       const int e = b_idx_[static_cast<std::size_t>(r)];
-      cauchyRow(d_.z, static_cast<std::size_t>(eq_node_[static_cast<std::size_t>(e)]), row, ws);
-      std::fill(ub.begin(), ub.end(), 0.0), std::fill(kn.begin(), kn.end(), 0.0);
-      scatterRow(row.data(), n, eq_part_[static_cast<std::size_t>(e)], t, ub.data(), kn.data());
-      a_bf_.row(r) = Eigen::Map<const Eigen::RowVectorXd>(ub.data(), nf);
-      a_bb_.row(r) = Eigen::Map<const Eigen::RowVectorXd>(ub.data() + nf, nb);
-      b_known_.row(e) = Eigen::Map<const Eigen::RowVectorXd>(kn.data(), nk);
+      const auto i = static_cast<std::size_t>(eq_node_[static_cast<std::size_t>(e)]);
+      elementRow(d_.z.data(), n, true, d_.z[i], static_cast<std::ptrdiff_t>(i), row.data(), ws);
+      row[i] = -sumBut(row.data(), n, i);  // the rigid mode, as cauchyRow
+      scatterRowAssign(row.data(), n, eq_part_[static_cast<std::size_t>(e)], t, a_b_.row(r), bk_.row(e));
     }
   }
   // The fixed rows: the band's elements (from the arc's last node round to its first) and the
@@ -739,7 +887,6 @@ bool CauchySolver::assembleWithBlock(std::shared_ptr<const FixedBlock> blk) {
     }
     RowWork ws;
     inverseSteps(zc, false, ws);
-    std::vector<double> fb(static_cast<std::size_t>(nb));
     for (Eigen::Index r = 0; r < nf; ++r) {
       const int k = blk->f_node[static_cast<std::size_t>(r)];
       if (k >= 0) {
@@ -750,24 +897,25 @@ bool CauchySolver::assembleWithBlock(std::shared_ptr<const FixedBlock> blk) {
       }
       row.front() += blk->end_last[static_cast<std::size_t>(r)];
       row.back() += blk->end_first[static_cast<std::size_t>(r)];
-      std::fill(fb.begin(), fb.end(), 0.0), std::fill(kn.begin(), kn.end(), 0.0);
-      scatterRow(row.data(), nc, blk->f_part[static_cast<std::size_t>(r)], t, fb.data(), kn.data());
+      double* kn = bk_.row(f_idx_[static_cast<std::size_t>(r)]);
+      scatterRowAssign(row.data(), nc, blk->f_part[static_cast<std::size_t>(r)], t, a_fb_.row(r), kn);
       for (std::size_t q = 0; q < kq.size(); ++q) kn[kq[q]] = blk->b_fk(r, static_cast<Eigen::Index>(q));
-      a_fb_.row(r) = Eigen::Map<const Eigen::RowVectorXd>(fb.data(), nb);
-      b_known_.row(f_idx_[static_cast<std::size_t>(r)]) = Eigen::Map<const Eigen::RowVectorXd>(kn.data(), nk);
     }
   }
-  const Eigen::VectorXd cf = blk->col_abs + a_bf_.cwiseAbs().colwise().sum().transpose();
-  const Eigen::VectorXd cb = (a_fb_.cwiseAbs().colwise().sum() + a_bb_.cwiseAbs().colwise().sum()).transpose();
+  const Eigen::VectorXd ab = a_b_.map().cwiseAbs().colwise().sum().transpose();
+  const Eigen::VectorXd cf = blk->col_abs + ab.head(nf);
+  const Eigen::VectorXd cb = a_fb_.map().cwiseAbs().colwise().sum().transpose() + ab.tail(nb);
   norm1_ = std::max(nf > 0 ? cf.maxCoeff() : 0.0, nb > 0 ? cb.maxCoeff() : 0.0);
   block_ = std::move(blk);
   return true;
 }
 
 void CauchySolver::factoriseBand() {
-  x_fb_.noalias() = block_->inv * a_fb_;
-  lu_s_.compute(a_bb_ - a_bf_ * x_fb_);
-  a_fb_ = Eigen::MatrixXd(), a_bb_ = Eigen::MatrixXd();
+  const Eigen::Index nf = a_fb_.rows(), nb = a_b_.rows();
+  x_fb_.noalias() = block_->inv * a_fb_.map();
+  a_bf_ = a_b_.map().leftCols(nf);
+  lu_s_.compute(a_b_.map().rightCols(nb) - a_bf_ * x_fb_);
+  a_fb_.release(), a_b_.release();
 }
 
 Eigen::MatrixXd CauchySolver::applyInverse(const Eigen::MatrixXd& r) const {
@@ -782,7 +930,7 @@ Eigen::MatrixXd CauchySolver::applyInverse(const Eigen::MatrixXd& r) const {
     // x_B from S x_B = r_B - A_BF A_FF^-1 r_F iteratively, then x_F = A_FF^-1 (r_F - A_FB x_B); a
     // right-hand side the iteration does not take to the tolerance goes through this section's own
     // factorisation (made once, when first needed: each solve's result depends on its data alone).
-    const Eigen::MatrixXd g = rb - skinnyProduct(a_bf_, w);
+    const Eigen::MatrixXd g = rb - rowProduct(a_b_, 0, nf, w);
     long it = 0;
     const bool ok = schurIterate(g, xb, it, nullptr);
     iterations_ += it;
@@ -790,7 +938,7 @@ Eigen::MatrixXd CauchySolver::applyInverse(const Eigen::MatrixXd& r) const {
       ++fallbacks_;
       return ownFactorisation().applyInverse(r);
     }
-    xf = w - skinnyProduct(block_->inv, skinnyProduct(a_fb_, xb));
+    xf = w - skinnyProduct(block_->inv, rowProduct(a_fb_, xb));
   } else {
     xb = lu_s_.solve(rb - a_bf_ * w);
     xf = w - x_fb_ * xb;
@@ -903,7 +1051,7 @@ std::vector<cplx> CauchySolver::solve(const std::vector<double>& phi_known, cons
   if (map_.size() > 0) {
     x.noalias() = map_ * v;
   } else if (block_) {
-    const Eigen::VectorXd rhs = -(b_known_ * v);
+    const Eigen::VectorXd rhs = -(bk_.map() * v);
     x = applyInverse(rhs).col(0);
   } else {
     const Eigen::VectorXd rhs = -(b_known_ * v);
@@ -941,7 +1089,7 @@ std::vector<std::vector<cplx>> CauchySolver::solve(const std::vector<const std::
     for (std::size_t k = 0; k < known_.size(); ++k)
       v(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(s)) =
           known_[k].second ? (*psi_known[s])[known_[k].first] : (*phi_known[s])[known_[k].first];
-  const Eigen::MatrixXd rhs = -skinnyProduct(b_known_, v);
+  const Eigen::MatrixXd rhs = -rowProduct(bk_, v);
   const Eigen::MatrixXd x = applyInverse(rhs);
   for (std::size_t s = 0; s < ns; ++s) f[s] = nodeValues(x.col(static_cast<Eigen::Index>(s)), *phi_known[s], *psi_known[s]);
   return f;
@@ -949,8 +1097,8 @@ std::vector<std::vector<cplx>> CauchySolver::solve(const std::vector<const std::
 
 void CauchySolver::formKnownMap() {
   if (map_.size() > 0) return;
-  map_ = block_ ? Eigen::MatrixXd(-applyInverse(b_known_)) : Eigen::MatrixXd(-lu_.solve(b_known_));
-  b_known_ = Eigen::MatrixXd();
+  map_ = block_ ? Eigen::MatrixXd(-applyInverse(Eigen::MatrixXd(bk_.map()))) : Eigen::MatrixXd(-lu_.solve(b_known_));
+  b_known_ = Eigen::MatrixXd(), bk_.release();
 }
 
 cplx CauchySolver::potentialAt(const std::vector<cplx>& f, cplx z0) const {

@@ -140,7 +140,8 @@ private:
   Eigen::MatrixXd precondition(const Eigen::MatrixXd& v) const;
   // GMRES on S x = g preconditioned by the reference; false when it does not reach the tolerance.
   // first: the first iteration's residual reduction.
-  bool schurIterate(const Eigen::MatrixXd& g, Eigen::MatrixXd& x, long& iterations, double* first) const;
+  // limit > 0: give up (false) once that many iterations have not reached the tolerance (the probe).
+  bool schurIterate(const Eigen::MatrixXd& g, Eigen::MatrixXd& x, long& iterations, double* first, long limit = 0) const;
   const CauchySolver& ownFactorisation() const;
   Eigen::MatrixXd applyInverse(const Eigen::MatrixXd& r) const;      // A^-1 r, either path
   Eigen::MatrixXd applyInverseTransposed(const Eigen::MatrixXd& r) const;
@@ -158,14 +159,43 @@ private:
   Eigen::MatrixXd map_;  // -A^-1 b_known_ once formKnownMap has run (b_known_ is then released)
   // The block path: F unknowns in the block's order, B unknowns, A_BF, X = A_FF^-1 A_FB, LU of S.
   std::shared_ptr<const FixedBlock> block_;
+  // The band's matrices row-major: each assembled row is written in place (no copies, no strided
+  // stores) and a product reads them row by row.
+  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   std::vector<int> f_idx_, b_idx_;
-  Eigen::MatrixXd a_bf_, x_fb_;
+  RowMatrix a_bf_;  // A_BF once the band is factorised (a_b_ released)
+  Eigen::MatrixXd x_fb_;
+  // A row-major matrix whose buffer is reused by the solvers of the same thread (cauchy_solver.cpp):
+  // a changed section's megabytes are then not faulted in from the system afresh at every step.
+  class PooledRows {
+  public:
+    PooledRows() = default;
+    PooledRows(PooledRows&& o) noexcept : buf_(std::move(o.buf_)), rows_(o.rows_), cols_(o.cols_) { o.rows_ = o.cols_ = 0; }
+    PooledRows& operator=(PooledRows&& o) noexcept;
+    PooledRows(const PooledRows&) = delete;
+    PooledRows& operator=(const PooledRows&) = delete;
+    ~PooledRows() { release(); }
+    void reset(Eigen::Index rows, Eigen::Index cols, bool zero);  // contents undefined unless zero
+    void release();
+    Eigen::Index rows() const { return rows_; }
+    Eigen::Index cols() const { return cols_; }
+    bool empty() const { return rows_ * cols_ == 0; }
+    double* row(Eigen::Index i) { return buf_.data() + i * cols_; }
+    const double* data() const { return buf_.data(); }
+    Eigen::Map<const RowMatrix> map() const { return Eigen::Map<const RowMatrix>(buf_.data(), rows_, cols_); }
+
+  private:
+    std::vector<double> buf_;
+    Eigen::Index rows_ = 0, cols_ = 0;
+  };
+  PooledRows bk_;  // the block paths' known values' coefficients (b_known_ of the dense path)
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_s_;
   double norm1_ = 0;  // ||A||_1 on the block path (rcond)
   // The reference path: the reference, this section's A_FB and A_BB, the own factorisation if needed.
   static constexpr int kGmresDepth = 12, kGmresCycles = 3;
   std::shared_ptr<const CauchySolver> ref_;
-  Eigen::MatrixXd a_fb_, a_bb_;
+  PooledRows a_b_;   // the band's rows [A_BF | A_BB], until factorised
+  PooledRows a_fb_;  // the fixed rows' band columns, until factorised
   Eigen::MatrixXf s_inv_;  // S^-1 in single precision once prepareAsReference has run (a preconditioner)
   mutable std::unique_ptr<CauchySolver> own_;
   std::unique_ptr<std::mutex> own_mutex_ = std::make_unique<std::mutex>();

@@ -287,3 +287,34 @@ TEST(ReferenceSolve, EvaluationKeptOnlyForTheSameState) {
   other.setBodyStreamFunction(psi), other.setBodyStreamFunctionRate(rate);
   EXPECT_TRUE(same(other.evaluate(0.1, eta, phi, v), b2));
 }
+
+// The band's matrices reuse freed buffers of earlier solvers (CauchySolver::PooledRows): a solver's
+// bits must not depend on what those buffers held. The same section after another section's solvers
+// (their buffers in the pool) and after none gives the same solution to the bit, on the reference and
+// the block path.
+TEST(ReferenceSolve, ReusedBuffersDoNotCarryOver) {
+  const DomainSpec s = latticeSpec();
+  const Contour c0 = circleSection(0.13, 0, 1024), c1 = circleSection(0.1305, 0, 1024), c2 = circleSection(0.131, 0, 1024);
+  const auto block = CauchySolver::fixedBlock(buildDomain(&c0, s));
+  ASSERT_TRUE(block);
+  const auto ref = std::make_shared<CauchySolver>(buildDomain(&c0, s), block);
+  ref->prepareAsReference();
+  const Domain d1 = buildDomain(&c1, s), d2 = buildDomain(&c2, s);
+  std::vector<double> pk(d1.size()), sk(d1.size());
+  for (std::size_t i = 0; i < pk.size(); ++i) pk[i] = std::sin(0.1 * static_cast<double>(i)), sk[i] = std::cos(0.3 * static_cast<double>(i));
+  auto solveOn = [&](const Domain& d, bool by_reference) {
+    const auto c = by_reference ? std::make_unique<CauchySolver>(d, block, ref) : std::make_unique<CauchySolver>(d, block);
+    EXPECT_EQ(c->usesReference(), by_reference);
+    return c->solve(pk, sk);
+  };
+  for (const bool by_reference : {true, false}) {
+    const auto first = solveOn(d1, by_reference);
+    (void)solveOn(d2, by_reference);  // its buffers, holding another section's rows, go to the pool
+    const auto again = solveOn(d1, by_reference);
+    ASSERT_EQ(first.size(), again.size());
+    for (std::size_t i = 0; i < first.size(); ++i) {
+      ASSERT_EQ(first[i].real(), again[i].real()) << by_reference << " node " << i;
+      ASSERT_EQ(first[i].imag(), again[i].imag()) << by_reference << " node " << i;
+    }
+  }
+}
