@@ -290,7 +290,8 @@ int alonePasses(int panels, int sections, int passes, int contour_points) {
   for (double v : dense_passes) std::printf(" %.4f", v);
   std::printf(" ], reference best %.4f [", best_ref);
   for (double v : ref_passes) std::printf(" %.4f", v);
-  std::printf(" ], ratio of the bests %.2f\n", best_dense / best_ref);
+  if (only_ref) std::printf(" ]\n");
+  else std::printf(" ], ratio of the bests %.2f\n", best_dense / best_ref);
   return 0;
 }
 

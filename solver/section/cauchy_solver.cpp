@@ -600,13 +600,14 @@ Eigen::MatrixXd rowProduct(const M& a, const Eigen::MatrixXd& x) {
 
 }  // namespace
 
-Eigen::MatrixXd CauchySolver::schurProduct(const Eigen::MatrixXd& v) const {
+Eigen::MatrixXd CauchySolver::schurProduct(const Eigen::MatrixXd& v, Eigen::MatrixXd* fv) const {
   // S v = A_BB v - A_BF A_FF^-1 A_FB v, never formed (forming it is the O(n_F^2 n_B) cost avoided).
   // One pass over the band's rows [A_BF | A_BB] with [-u; v] stacked.
   const Eigen::Index nf = a_fb_.rows();
   const Eigen::MatrixXd u = skinnyProduct(block_->inv, rowProduct(a_fb_, v));
   Eigen::MatrixXd uv(nf + v.rows(), v.cols());
   uv.topRows(nf) = -u, uv.bottomRows(v.rows()) = v;
+  if (fv) *fv = u;
   return rowProduct(a_b_, uv);
 }
 
@@ -623,7 +624,8 @@ void CauchySolver::prepareAsReference() {
   if (block_ && !ref_ && lu_s_.rows() > 0 && s_inv_.size() == 0) s_inv_ = lu_s_.inverse().cast<float>();
 }
 
-bool CauchySolver::schurIterate(const Eigen::MatrixXd& g, Eigen::MatrixXd& x, long& iterations, double* first, long limit) const {
+bool CauchySolver::schurIterate(const Eigen::MatrixXd& g, Eigen::MatrixXd& x, long& iterations, double* first, long limit,
+                                Eigen::MatrixXd* fx) const {
   // GMRES on S x = g, right-preconditioned by S_ref^-1 (the reference's LU), modified Gram-Schmidt and
   // Givens rotations, restarted from the true residual until that is below kReferenceTol ||g|| in
   // every column. The columns are independent problems iterated side by side, their products with S
@@ -709,7 +711,7 @@ bool CauchySolver::schurIterate(const Eigen::MatrixXd& g, Eigen::MatrixXd& x, lo
     }
     const Eigen::MatrixXd du = precondition(u);
     for (std::size_t q = 0; q < run.size(); ++q) x.col(run[q]) += du.col(static_cast<Eigen::Index>(q));
-    r = g - schurProduct(x);
+    r = g - schurProduct(x, fx);
     bool done = true;
     for (Eigen::Index c = 0; c < nc; ++c) {
       const double rn = r.col(c).norm();
@@ -932,13 +934,16 @@ Eigen::MatrixXd CauchySolver::applyInverse(const Eigen::MatrixXd& r) const {
     // factorisation (made once, when first needed: each solve's result depends on its data alone).
     const Eigen::MatrixXd g = rb - rowProduct(a_b_, 0, nf, w);
     long it = 0;
-    const bool ok = schurIterate(g, xb, it, nullptr);
+    Eigen::MatrixXd fxb;
+    const bool ok = schurIterate(g, xb, it, nullptr, 0, &fxb);
     iterations_ += it;
     if (!ok) {
       ++fallbacks_;
       return ownFactorisation().applyInverse(r);
     }
-    xf = w - skinnyProduct(block_->inv, rowProduct(a_fb_, xb));
+    // A_FF^-1 A_FB x_B from the last residual's product (the same values; not made when g was zero).
+    if (fxb.rows() != nf || fxb.cols() != xb.cols()) fxb = skinnyProduct(block_->inv, rowProduct(a_fb_, xb));
+    xf = w - fxb;
   } else {
     xb = lu_s_.solve(rb - a_bf_ * w);
     xf = w - x_fb_ * xb;

@@ -136,12 +136,15 @@ private:
   void buildElements();         // elements_
   NumericalFault illConditioned() const;
   bool referenceFits(const CauchySolver& reference) const;
-  Eigen::MatrixXd schurProduct(const Eigen::MatrixXd& v) const;
+  // S v; fv: A_FF^-1 A_FB v, its intermediate (x_F of a solve needs it for the final x_B).
+  Eigen::MatrixXd schurProduct(const Eigen::MatrixXd& v, Eigen::MatrixXd* fv = nullptr) const;
   Eigen::MatrixXd precondition(const Eigen::MatrixXd& v) const;
   // GMRES on S x = g preconditioned by the reference; false when it does not reach the tolerance.
   // first: the first iteration's residual reduction.
   // limit > 0: give up (false) once that many iterations have not reached the tolerance (the probe).
-  bool schurIterate(const Eigen::MatrixXd& g, Eigen::MatrixXd& x, long& iterations, double* first, long limit = 0) const;
+  // fx: A_FF^-1 A_FB x of the solution returned (from its residual's product).
+  bool schurIterate(const Eigen::MatrixXd& g, Eigen::MatrixXd& x, long& iterations, double* first, long limit = 0,
+                    Eigen::MatrixXd* fx = nullptr) const;
   const CauchySolver& ownFactorisation() const;
   Eigen::MatrixXd applyInverse(const Eigen::MatrixXd& r) const;      // A^-1 r, either path
   Eigen::MatrixXd applyInverseTransposed(const Eigen::MatrixXd& r) const;
