@@ -914,9 +914,13 @@ bool CauchySolver::assembleWithBlock(std::shared_ptr<const FixedBlock> blk) {
 
 void CauchySolver::factoriseBand() {
   const Eigen::Index nf = a_fb_.rows(), nb = a_b_.rows();
-  x_fb_.noalias() = block_->inv * a_fb_.map();
+  // X and A_BF X through the cloned kernels (this build's Eigen GEMM is SSE2): the refactorisations
+  // are a tenth of a reference path's step and more of a ship replay's.
+  x_fb_ = skinnyProduct(block_->inv, Eigen::MatrixXd(a_fb_.map()));
   a_bf_ = a_b_.map().leftCols(nf);
-  lu_s_.compute(a_b_.map().rightCols(nb) - a_bf_ * x_fb_);
+  Eigen::MatrixXd s = a_b_.map().rightCols(nb);
+  s -= rowProduct(a_b_, 0, nf, x_fb_);
+  lu_s_.compute(s);
   a_fb_.release(), a_b_.release();
 }
 
