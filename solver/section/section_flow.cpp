@@ -208,19 +208,21 @@ SectionFlow::Evaluation SectionFlow::evaluateFresh(double t, const Eigen::Vector
   } else {
     f = solveBoundary(phi, vel);  // the field subtracted from the boundary data (external_field.hpp)
   }
+  // The kinematic condition from the TOTAL stream function, psi_p + psi_ext, through the one chain
+  // derivative: the surface's flux between two nodes is then the flow's, whatever the field does
+  // between them. The field's velocity sampled at the nodes instead (as before 2026-12-15) is not
+  // resolved by the surface spacing (blobs a few mm under a ~2 cm grid): at the node on the body it
+  // left a spurious flux that drove the waterline potential away from the body's, a slip of metres
+  // per second on the top panels that grew every cycle (the default hull's viscous decay diverged).
+  std::vector<cplx> fe;
+  if (field_ && field_->active()) field_->potential(d.z, fe);  // the boundary data's call (the station keeps it)
   std::vector<double> y, psi, dpsi;
   for (const auto& c : chains_) {
     y.clear(), psi.clear();
-    for (std::size_t i : c) y.push_back(surfaceY(i)), psi.push_back(f[surf_[i]].imag());
+    for (std::size_t i : c) y.push_back(surfaceY(i)), psi.push_back(f[surf_[i]].imag() + (fe.empty() ? 0.0 : fe[surf_[i]].imag()));
     derivative(y, psi, dpsi);
     // The fluid's traversal runs toward -y on the surface and d psi / ds = u . n (n up): v = -d psi / dy.
     for (std::size_t k = 0; k < c.size(); ++k) ev.deta(static_cast<Eigen::Index>(c[k])) = -dpsi[k];
-  }
-  if (field_ && field_->active()) {
-    std::vector<cplx> zs, w;
-    for (int s : surf_) zs.push_back(d.z[s]);
-    field_->velocity(zs, w);
-    for (std::size_t i = 0; i < m; ++i) ev.deta(static_cast<Eigen::Index>(i)) += -w[i].imag();
   }
   if (spec_.beach.damp_elevation)
     for (std::size_t i = 0; i < m; ++i) ev.deta(static_cast<Eigen::Index>(i)) -= nu_[i] * eta(static_cast<Eigen::Index>(i));

@@ -381,7 +381,7 @@ void ShipDriver::step() {
   if (std::abs(q1(Roll)) > kRightAngle || std::abs(q1(Pitch)) > kRightAngle)
     throw NumericalFault(fmt::format("roll {:.1f} deg, pitch {:.1f} deg: beyond 90 deg the run has diverged or capsized",
                                      q1(Roll) * 180 / std::numbers::pi, q1(Pitch) * 180 / std::numbers::pi),
-                         "reduce numerics.dt; viscous roll decays are known to diverge after two cycles (README, viscous stations)", -1,
+                         "reduce numerics.dt, or check the initial state and the mass properties", -1,
                          steps_ + 1, t_ + dt);
   const double lever_step = -spec_.speed * dt;  // a plane's lever at the end of the step
   const long n = static_cast<long>(stations_.size());

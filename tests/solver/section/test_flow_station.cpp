@@ -520,3 +520,46 @@ TEST(FlowStation, AnUnknownWallLayerIsAnErrorNamingIt) {
     EXPECT_NE(std::string(e.what()).find("sheet"), std::string::npos) << e.what();
   }
 }
+
+// The default hull's bow planes (a thin deep section, 3.5 cm by 7.6 cm, under the ship's 2 cm surface
+// spacing) in forced roll, 10 deg at 1.71 s, with the random vortex method. The blobs' velocity sampled
+// at the surface nodes (before 2026-12-15) left a spurious flux at the waterline node: its potential
+// drifted from the body's, the top panels' slip grew every cycle and the viscous sway force with it,
+// 0.02 -> 22 N/m over these 250 steps (157 N/m at 300; the default hull's viscous decay diverged). With
+// the kinematic condition from the total stream function it stays at the flow's own scale, measured
+// 0.051 N/m; rho (omega theta_0 T)^2 T = 0.18 N/m. Bound 1 N/m.
+TEST(FlowStation, ViscousThinSectionsWaterlineSlipStaysBounded) {
+  const double T = 1.71, lam = 9.81 * T * T / (2 * M_PI), dt = 0.01;
+  StationSpec s;
+  s.flow.domain.depth = lam / 2;
+  s.flow.domain.half_length = 0.2 + 5 * lam;
+  s.flow.domain.body_panels = 80;
+  s.flow.domain.fs_dx = lam / 20;
+  s.flow.domain.fs_dx_near = 0.02;  // the ship case's min(lambda / 60, hull beam / 20) for the default hull
+  s.flow.domain.fs_growth = 1.15;
+  s.flow.domain.closure_dx_max = lam / 8;
+  s.flow.beach = {2 * lam, 2 * M_PI / T};
+  s.flow.ref = cplx(0, 0.017);
+  s.viscous = true;
+  s.dt = dt;
+  s.seed = 7;
+  auto st = makeFlowStation(s);
+  st->setSection({rectangleSection(0.035, 0.076, 0.45 * 0.035, 0.05)}, s.flow.ref);
+  const double th0 = 10 * M_PI / 180, w = 2 * M_PI / T;
+  auto roll = [&](double t) {
+    Kinematics k;
+    k.x(2) = th0 * std::cos(w * t), k.v(2) = -th0 * w * std::sin(w * t);
+    return k;
+  };
+  double worst = 0;
+  for (int n = 0; n < 250; ++n) {
+    const double t = n * dt;
+    worst = std::max(worst, std::abs(st->loads(t, roll(t)).viscous(0)));
+    StepMotion m;
+    m.dt = dt, m.start = roll(t), m.end = roll(t + dt);
+    st->advance(t, dt, m);
+  }
+  fmt::print("thin section, 250 steps of forced roll: largest viscous sway force {:.4f} N/m, {} blobs\n", worst, st->blobCount());
+  EXPECT_GT(st->blobCount(), 1000u);  // it is viscous
+  EXPECT_LT(worst, 1.0);
+}
