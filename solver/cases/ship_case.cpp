@@ -138,6 +138,10 @@ void declareShipCase(ParamTable& t, ShipCase& c) {
       .range(0.0, 10.0);
   t.add("numerics.merge_from", &c.merge_from, "Viscous stations: the wall layer's depth for merging, in cores").range(0.0, 1000.0);
   t.add("numerics.merge_cell", &c.merge_cell, "Viscous stations: merge cell beyond the wall layer, in cores").range(0.0, 100.0);
+  t.add("numerics.merge_max_re", &c.merge_max_re,
+        "Viscous stations: no merge makes a blob stronger than this |Gamma| / nu (the random walk's noise grows with a "
+        "blob's strength; bench/README.md, Population control)")
+      .range(1.0, 1e9);
   t.add("numerics.merge_levels", &c.merge_levels,
         "Viscous stations: times the outer merge cell doubles with the distance from the body").range(0, 30);
   t.add("numerics.wall_layer", &c.wall_layer,
@@ -535,6 +539,7 @@ private:
       st.deformation_rate = case_.deformation_rate;
       st.merge_every = case_.merge_every, st.merge_levels = case_.merge_levels;
       st.merge_from = case_.merge_from, st.merge_cell = case_.merge_cell, st.merge_near_cell = case_.merge_near_cell;
+      st.merge_max_re = case_.merge_max_re;
       tank_ = {{pmm_ ? "pmm_period_s" : "roll_period_estimate_s", t0},      {"wavelength_m", lam},
                {"depth_m", st.flow.domain.depth},    {"half_length_m", st.flow.domain.half_length},
                {"fs_dx_m", st.flow.domain.fs_dx},    {"fs_dx_near_m", st.flow.domain.fs_dx_near},

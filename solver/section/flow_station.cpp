@@ -19,6 +19,7 @@ void setPopulationControl(vortex::StationVortices& v, const StationSpec& spec) {
   v.setMerging(spec.merge_from, spec.merge_cell, spec.merge_every);
   v.setMergeLevels(spec.merge_levels);
   v.setMergeNearCell(spec.merge_near_cell);
+  v.setMergeMaxReynolds(spec.merge_max_re);
   // The wall layer (the population's other half: where the wall vorticity lives).
   if (vortex::parseWallLayer(spec.wall_layer, "station wall_layer") == vortex::WallLayer::Sheets) {
     if (!(spec.dt > 0 && spec.nu > 0))

@@ -26,7 +26,7 @@ struct CellHash {
 
 MergeStats mergeSameSignCells(std::vector<std::complex<double>>& z, std::vector<double>& gamma,
                               const std::function<double(std::size_t)>& side, std::vector<std::complex<double>>* extra,
-                              const std::function<bool(std::complex<double>)>& accept) {
+                              const std::function<bool(std::complex<double>)>& accept, double max_strength) {
   using cplx = std::complex<double>;
   MergeStats st;
   st.before = z.size();
@@ -50,15 +50,18 @@ MergeStats mergeSameSignCells(std::vector<std::complex<double>>& z, std::vector<
                       static_cast<std::int64_t>(std::floor(z[j].imag() / h)), h, gamma[j] > 0};
     auto [it, fresh] = index.try_emplace(key, acc.size());
     if (fresh) acc.push_back({});
+    // A cell's blobs go into groups of at most max_strength in turn: a full group is closed and
+    // the cell's next blob opens a new one (a blob stronger than the bound alone stays as it is).
+    if (!fresh && std::abs(acc[it->second].g + gamma[j]) > max_strength) it->second = acc.size(), acc.push_back({});
     Acc& a = acc[it->second];
     a.g += gamma[j], a.m += gamma[j] * z[j];
     if (extra) a.e += gamma[j] * (*extra)[j];
-    if (accept) a.members.push_back(j);
+    a.members.push_back(j);
   }
   st.kept = kz.size();
   for (const auto& a : acc) {
     const cplx c = a.m / a.g;
-    if (accept && a.members.size() > 1 && !accept(c)) {  // the cell's blobs stay as they are
+    if (a.members.size() > 1 && accept && !accept(c)) {  // the cell's blobs stay as they are
       for (std::size_t j : a.members) {
         kz.push_back(z[j]), kg.push_back(gamma[j]);
         if (extra) ke.push_back((*extra)[j]);

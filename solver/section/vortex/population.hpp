@@ -14,6 +14,7 @@
 // only with the logarithm of the wake's extent.
 #include <complex>
 #include <functional>
+#include <limits>
 #include <vector>
 
 namespace ssfsrvm::section::vortex {
@@ -36,10 +37,14 @@ MergeStats mergeSameSign(std::vector<std::complex<double>>& z, std::vector<doubl
 // of h). Order as mergeSameSign. accept(c), when given, is asked for every centroid c of two or more
 // blobs: false keeps that cell's blobs as they are (e.g. a centroid that would fall inside a body,
 // which a cell across a convex corner allows); a cell of one blob keeps it to the bit.
+// max_strength bounds a merged blob's |Gamma|: a cell's blobs join its open group in their order
+// until the next would take the group's |Gamma| above it; that blob opens a new group (a blob
+// stronger than the bound alone is kept as it is).
 MergeStats mergeSameSignCells(std::vector<std::complex<double>>& z, std::vector<double>& gamma,
                               const std::function<double(std::size_t)>& side,
                               std::vector<std::complex<double>>* extra = nullptr,
-                              const std::function<bool(std::complex<double>)>& accept = {});
+                              const std::function<bool(std::complex<double>)>& accept = {},
+                              double max_strength = std::numeric_limits<double>::infinity());
 
 // The cell side for a blob at distance d from the body (all lengths in the same unit):
 //   d < from:                   near_cell (0: not merged, the wall layer kept as it is);

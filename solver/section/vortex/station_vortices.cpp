@@ -55,6 +55,11 @@ double default_near_cell = StationVortices::kDefaultMergeNearCell;
 StationVortices::StationVortices(double nu, double core, double rho, std::uint64_t seed)
     : nu_(nu), core_(core), rho_(rho), walk_(seed), merge_levels_(default_levels), merge_near_cell_(default_near_cell) {}
 
+void StationVortices::setMergeMaxReynolds(double reynolds) {
+  if (!(reynolds > 0)) throw InputError("station vortices", fmt::format("merge_max_re must be > 0 (got {})", reynolds));
+  merge_max_re_ = reynolds;
+}
+
 void StationVortices::setPopulationDefaults(int levels, double near_cell_cores) {
   if (levels < 0 || !(near_cell_cores >= 0))
     throw InputError("station vortices", "population defaults: levels must be >= 0 and the wall-layer cell >= 0 cores");
@@ -395,7 +400,7 @@ void StationVortices::step(const SectionFlow& flow, const Eigen::VectorXd& phi, 
     for (std::size_t k = 0; k < z_.size(); ++k) side[k] = mergeCellSide(distanceToBody(*body, z_[k]), cells);
     // A centroid of a cell across a corner could fall inside the body: that cell is left as it is.
     const MergeStats st = mergeSameSignCells(z_, g_, [&](std::size_t k) { return side[k]; }, &u_,
-                                             [&](cplx c) { return !inside(*body, c); });
+                                             [&](cplx c) { return !inside(*body, c); }, merge_max_re_ * nu_);
     last_merged_ = st.before - st.after, merged_away_ += last_merged_;
     touch();
   }

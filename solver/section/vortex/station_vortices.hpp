@@ -88,6 +88,12 @@ public:
   // cells of `cell` (1 core) doubling with the distance up to 6 times.
   static constexpr int kDefaultMergeLevels = 6;
   static constexpr double kDefaultMergeNearCell = 0.0625;
+  // The strongest blob a merge may make, as a blob Reynolds number |Gamma| / nu (Chorin's bound on
+  // an element's strength: the random walk's noise grows with it). Without it the cells concentrate
+  // a thin section's wake into a few blobs of a core each (|Gamma| / nu ~ 5000 at the default hull's
+  // stem) and the noise they walk with feeds the creation until the plane blows up; 300 from the
+  // study in bench/README.md "Population control" (the stem plane bounded, Ikeda A within its scatter).
+  static constexpr double kDefaultMergeMaxReynolds = 300;
   // For programs that compare controls on whole runs (bench_roll_cycle): the levels and wall-layer
   // cell given to stations constructed afterwards. Not for use while stations are being built.
   static void setPopulationDefaults(int levels, double near_cell_cores);
@@ -170,6 +176,10 @@ public:
   // Cells of `cores` for the blobs nearer than `from` (the wall layer); 0: the wall layer not merged.
   void setMergeNearCell(double cores) { merge_near_cell_ = std::max(cores, 0.0); }
   double mergeNearCell() const { return merge_near_cell_; }
+  // No merge makes a blob with |Gamma| / nu above `reynolds` (a cell's blobs go into groups within it;
+  // population.hpp); infinity: unbounded (the control before 2026-12-15).
+  void setMergeMaxReynolds(double reynolds);
+  double mergeMaxReynolds() const { return merge_max_re_; }
   // Blobs the merging has removed since construction (or restore), and at the last merge.
   std::size_t mergedAway() const { return merged_away_; }
   std::size_t lastMergedAway() const { return last_merged_; }
@@ -283,7 +293,7 @@ private:
   double mismatch_ = 0;
   double merge_from_ = 6, merge_cell_ = 1, surface_band_ = 3;
   int merge_every_ = 5, merge_levels_ = kDefaultMergeLevels;
-  double merge_near_cell_ = kDefaultMergeNearCell;
+  double merge_near_cell_ = kDefaultMergeNearCell, merge_max_re_ = kDefaultMergeMaxReynolds;
   std::size_t merged_away_ = 0, last_merged_ = 0;
   int creation_passes_ = 1;
   double slip_rms_[2] = {0, 0};

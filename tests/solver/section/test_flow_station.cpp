@@ -8,6 +8,7 @@
 #include "solver/common/checkpoint.hpp"
 #include "solver/common/error.hpp"
 #include "solver/section/flow_station.hpp"
+#include "solver/section/vortex/station_vortices.hpp"
 #include "support/station_restart.hpp"
 
 using namespace ssfsrvm::section;
@@ -562,4 +563,58 @@ TEST(FlowStation, ViscousThinSectionsWaterlineSlipStaysBounded) {
   fmt::print("thin section, 250 steps of forced roll: largest viscous sway force {:.4f} N/m, {} blobs\n", worst, st->blobCount());
   EXPECT_GT(st->blobCount(), 1000u);  // it is viscous
   EXPECT_LT(worst, 1.0);
+}
+
+// The default hull's stem plane (plane 20 of the default case: 3.6 mm wide at the waterline, 65 mm
+// deep, its half-width below; sides straight up to 0.13 m) alone in forced roll, 9 deg at 1.71 s. With
+// merging unbounded in strength its wake gathered into a few blobs of |Gamma| / nu ~ 5000 that walked
+// as one, and the noise fed the creation: the viscous sway force passed 1 N/m at 5 s, 6 N/m at 6 s and
+// 129 N/m by 10 s (and the default case's viscous decay turned erratic after 8 cycles). Here, 700
+// steps: 1.21 N/m with the default bound (300), 52.7 N/m unbounded. The physical scale is
+// rho (omega theta_0 r_tip)^2 r_tip = 0.18 N/m; no merging gave 0.51 N/m to 8 s.
+TEST(FlowStation, ViscousStemPlaneStaysBoundedWithTheMergedStrengthBounded) {
+  EXPECT_EQ(StationSpec{}.merge_max_re, vortex::StationVortices::kDefaultMergeMaxReynolds);
+  const double T = 1.71, lam = 9.81 * T * T / (2 * M_PI), dt = 0.01, depth = 0.065;
+  // Half-width at depth fractions 0, 0.062, ... 1 of the draft (the default hull's section there).
+  const double zf[] = {0, 0.062, 0.153, 0.256, 0.365, 0.475, 0.583, 0.683, 0.774, 0.852, 0.916, 0.962, 0.990, 1};
+  const double hw[] = {1.784e-3, 1.767e-3, 1.716e-3, 1.633e-3, 1.520e-3, 1.381e-3, 1.219e-3,
+                       1.039e-3, 0.848e-3, 0.651e-3, 0.456e-3, 0.272e-3, 0.110e-3, 0};
+  Contour c;
+  c.closed = true;
+  const int n = static_cast<int>(std::size(zf));
+  for (int k = n - 1; k >= 0; --k) c.points.push_back(Vec2(hw[k], -zf[k] * depth));  // keel to waterline, +y side
+  c.points.push_back(Vec2(hw[0], 0.13)), c.points.push_back(Vec2(-hw[0], 0.13));
+  for (int k = 0; k < n - 1; ++k) c.points.push_back(Vec2(-hw[k], -zf[k] * depth));
+  StationSpec s;
+  s.flow.domain.depth = std::max(lam / 2, 1.2);
+  s.flow.domain.half_length = 0.2 + 5 * lam;
+  s.flow.domain.body_panels = 80;
+  s.flow.domain.fs_dx = lam / 20;
+  s.flow.domain.fs_dx_near = 0.02;
+  s.flow.domain.fs_growth = 1.15;
+  s.flow.domain.closure_dx_max = lam / 8;
+  s.flow.beach = {2 * lam, 2 * M_PI / T};
+  s.flow.ref = cplx(0, 0.017);
+  s.viscous = true;
+  s.dt = dt;
+  s.seed = 21;
+  auto st = makeFlowStation(s);
+  st->setSection({c}, s.flow.ref);
+  const double th0 = 9 * M_PI / 180, w = 2 * M_PI / T;
+  auto roll = [&](double t) {
+    Kinematics k;
+    k.x(2) = th0 * std::cos(w * t), k.v(2) = -th0 * w * std::sin(w * t);
+    return k;
+  };
+  double worst = 0;
+  for (int k = 0; k < 700; ++k) {
+    const double t = k * dt;
+    worst = std::max(worst, std::abs(st->loads(t, roll(t)).viscous(0)));
+    StepMotion m;
+    m.dt = dt, m.start = roll(t), m.end = roll(t + dt);
+    st->advance(t, dt, m);
+  }
+  fmt::print("stem plane, 700 steps of forced roll: largest viscous sway force {:.4f} N/m, {} blobs\n", worst, st->blobCount());
+  EXPECT_GT(st->blobCount(), 1000u);
+  EXPECT_LT(worst, 2.0);  // unbounded merging: 52.7 N/m
 }

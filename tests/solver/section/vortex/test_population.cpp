@@ -149,5 +149,38 @@ TEST(MergeSameSignCells, ARejectedCentroidLeavesItsCellAsItWas) {
   EXPECT_EQ(g1, g0);
 }
 
+TEST(MergeSameSignCells, ABoundOnTheMergedStrengthSplitsACellIntoGroupsInOrder) {
+  // Five positive blobs of 1 and a negative one in one cell, bound 2.5: the positive ones go into
+  // groups of 2, 2 and 1 in their order (a third blob would make 3), the negative one apart; a blob
+  // of 4 alone above the bound stays as it is. Kelvin's total and the impulse are kept.
+  std::vector<cplx> z{{0.01, 0.01}, {0.02, 0.03}, {0.05, 0.02}, {0.07, 0.06}, {0.09, 0.01}, {0.04, 0.04}, {0.31, 0.32}};
+  std::vector<double> g{1, 1, 1, 1, 1, -1, 4};
+  double g0 = 0;
+  cplx m0 = 0;
+  for (std::size_t j = 0; j < z.size(); ++j) g0 += g[j], m0 += g[j] * z[j];
+  const MergeStats st = mergeSameSignCells(z, g, [](std::size_t) { return 0.1; }, nullptr, {}, 2.5);
+  ASSERT_EQ(st.after, 5u);
+  EXPECT_DOUBLE_EQ(g[0], 2.0);
+  EXPECT_NEAR(std::abs(z[0] - cplx(0.015, 0.02)), 0.0, 1e-15);  // the first two blobs
+  EXPECT_DOUBLE_EQ(g[1], 2.0);
+  EXPECT_NEAR(std::abs(z[1] - cplx(0.06, 0.04)), 0.0, 1e-15);  // the next two
+  EXPECT_EQ(z[2], cplx(0.09, 0.01));  // the fifth, a group of one: kept to the bit
+  EXPECT_EQ(z[3], cplx(0.04, 0.04));
+  EXPECT_EQ(z[4], cplx(0.31, 0.32));
+  EXPECT_DOUBLE_EQ(g[4], 4.0);
+  double g1 = 0;
+  cplx m1 = 0;
+  for (std::size_t j = 0; j < z.size(); ++j) {
+    g1 += g[j], m1 += g[j] * z[j];
+    EXPECT_LE(std::abs(g[j]), 4.0);
+  }
+  EXPECT_NEAR(g1, g0, 1e-15);
+  EXPECT_NEAR(std::abs(m1 - m0), 0.0, 1e-15);
+  // Without the bound the same cell is one blob of each sign.
+  std::vector<cplx> z2{{0.01, 0.01}, {0.02, 0.03}, {0.05, 0.02}};
+  std::vector<double> g2{1, 1, 1};
+  EXPECT_EQ(mergeSameSignCells(z2, g2, [](std::size_t) { return 0.1; }).after, 1u);
+}
+
 }  // namespace
 }  // namespace ssfsrvm::section::vortex

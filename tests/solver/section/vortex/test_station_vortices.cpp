@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <fmt/format.h>
 #include <numbers>
 #include <random>
@@ -201,26 +202,34 @@ TEST(StationVortices, ModeVelocityIsTheGradientOfTheModePotential) {
 // the blobs accumulate (measured here 884 against 1547 after 2 periods; bench_population at 120
 // panels and 120 steps per period: 6 300-6 700 against 14 800 after 3).
 TEST(StationVortices, PopulationControlKeepsKelvinAndBoundsTheWallLayer) {
-  auto run = [](int levels, double near) {
+  constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+  auto run = [](int levels, double near, double max_re) {
     std::size_t merged = 0;
     const auto r = ssfsrvm::section::test::viscousRoll(
         32, 40, 2, 3, 0.23, 3, 10, 1, 0,
         [&](vortex::StationVortices& v) {
           v.setMergeLevels(levels);
           v.setMergeNearCell(near);
+          v.setMergeMaxReynolds(max_re);
         },
         [&](int, const vortex::StationVortices& v, const Contour&) { merged = v.mergedAway(); });
     return std::make_pair(r, merged);
   };
-  const auto [earlier, merged_earlier] = run(0, 0.0);
-  const auto [now, merged_now] = run(vortex::StationVortices::kDefaultMergeLevels, vortex::StationVortices::kDefaultMergeNearCell);
-  for (const auto* r : {&earlier, &now}) {
+  using SV = vortex::StationVortices;
+  const auto [earlier, merged_earlier] = run(0, 0.0, kUnbounded);  // fixed 1-core cells beyond 6 cores
+  const auto [cells, merged_cells] = run(SV::kDefaultMergeLevels, SV::kDefaultMergeNearCell, kUnbounded);
+  const auto [now, merged_now] = run(SV::kDefaultMergeLevels, SV::kDefaultMergeNearCell, SV::kDefaultMergeMaxReynolds);
+  for (const auto* r : {&earlier, &cells, &now}) {
     EXPECT_NEAR(r->budget.residual(), 0.0, 1e-13 * r->budget.created_abs);
     EXPECT_GT(r->budget.created_abs, 0.0);
   }
+  fmt::print("blobs after 3 periods: earlier control {}, the cells unbounded {}, with the strength bound {}\n", earlier.blobs,
+             cells.blobs, now.blobs);
+  EXPECT_GT(merged_cells, merged_earlier);
+  EXPECT_LT(cells.blobs, 3 * earlier.blobs / 4) << "earlier control " << earlier.blobs;
   EXPECT_GT(merged_now, merged_earlier);
-  EXPECT_LT(now.blobs, 3 * earlier.blobs / 4) << "earlier control " << earlier.blobs;
-  EXPECT_GT(now.blobs, 0u);
+  EXPECT_LT(now.blobs, earlier.blobs);
+  EXPECT_GT(now.blobs, cells.blobs);  // the bound keeps strong cells apart
 }
 
 namespace {
