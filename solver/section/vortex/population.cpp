@@ -56,12 +56,12 @@ MergeStats mergeSameSignCells(std::vector<std::complex<double>>& z, std::vector<
     Acc& a = acc[it->second];
     a.g += gamma[j], a.m += gamma[j] * z[j];
     if (extra) a.e += gamma[j] * (*extra)[j];
-    a.members.push_back(j);
+    if (accept) a.members.push_back(j);  // without accept a cell of one blob is its centroid, as before (the mapped RVM's bits)
   }
   st.kept = kz.size();
   for (const auto& a : acc) {
     const cplx c = a.m / a.g;
-    if (a.members.size() > 1 && accept && !accept(c)) {  // the cell's blobs stay as they are
+    if (accept && a.members.size() > 1 && !accept(c)) {  // the cell's blobs stay as they are
       for (std::size_t j : a.members) {
         kz.push_back(z[j]), kg.push_back(gamma[j]);
         if (extra) ke.push_back((*extra)[j]);

@@ -158,7 +158,7 @@ TEST(MergeSameSignCells, ABoundOnTheMergedStrengthSplitsACellIntoGroupsInOrder) 
   double g0 = 0;
   cplx m0 = 0;
   for (std::size_t j = 0; j < z.size(); ++j) g0 += g[j], m0 += g[j] * z[j];
-  const MergeStats st = mergeSameSignCells(z, g, [](std::size_t) { return 0.1; }, nullptr, {}, 2.5);
+  const MergeStats st = mergeSameSignCells(z, g, [](std::size_t) { return 0.1; }, nullptr, [](cplx) { return true; }, 2.5);
   ASSERT_EQ(st.after, 5u);
   EXPECT_DOUBLE_EQ(g[0], 2.0);
   EXPECT_NEAR(std::abs(z[0] - cplx(0.015, 0.02)), 0.0, 1e-15);  // the first two blobs
