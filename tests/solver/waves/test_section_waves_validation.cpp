@@ -200,7 +200,8 @@ TEST(SectionWavesValidation, NtnuViscousEnsembleAt3061) {
   // +50.0 %, heave +11.6 % both (2026-12-14): 0.05 for sway and roll, 0.005 for heave. NOT within the
   // issue's 15 %: a regression guard. At 701a156 (the surface's kinematic condition from the total stream
   // function, a model change, not round-off) seeds 1 and 2 give sway +62.4 % [-80.2, +205.1], heave
-  // +13.5 %, roll +55.3 % [+47.4, +63.2]: sway re-based on it (inside its own seed interval).
+  // +13.5 %, roll +55.3 % [+47.4, +63.2]: sway re-based on it (inside its own seed interval). With
+  // ae1b9c9's bound on a merged blob's strength: sway +61.5 %, heave +13.2 %, roll +53.4 % (not re-based).
   const double committed[3] = {0.624, 0.15, 0.553};
   const double slack[3] = {0.05, 0.005, 0.05};
   const char* names[3] = {"sway", "heave", "roll"};
