@@ -522,15 +522,12 @@ TEST(FlowStation, AnUnknownWallLayerIsAnErrorNamingIt) {
   }
 }
 
-// The default hull's bow planes (a thin deep section, 3.5 cm by 7.6 cm, under the ship's 2 cm surface
-// spacing) in forced roll, 10 deg at 1.71 s, with the random vortex method. The blobs' velocity sampled
-// at the surface nodes (before 2026-12-15) left a spurious flux at the waterline node: its potential
-// drifted from the body's, the top panels' slip grew every cycle and the viscous sway force with it,
-// 0.02 -> 22 N/m over these 250 steps (157 N/m at 300; the default hull's viscous decay diverged). With
-// the kinematic condition from the total stream function it stays at the flow's own scale, measured
-// 0.051 N/m; rho (omega theta_0 T)^2 T = 0.18 N/m. Bound 1 N/m.
-TEST(FlowStation, ViscousThinSectionsWaterlineSlipStaysBounded) {
-  const double T = 1.71, lam = 9.81 * T * T / (2 * M_PI), dt = 0.01;
+namespace {
+
+// A viscous station in the default case's tank for its roll period T (the ship case's surface spacing
+// by the body, 2 cm; roll about 17 mm above the waterline).
+StationSpec shipTankViscousSpec(double T, double dt, std::uint64_t seed) {
+  const double lam = 9.81 * T * T / (2 * M_PI);
   StationSpec s;
   s.flow.domain.depth = lam / 2;
   s.flow.domain.half_length = 0.2 + 5 * lam;
@@ -543,23 +540,44 @@ TEST(FlowStation, ViscousThinSectionsWaterlineSlipStaysBounded) {
   s.flow.ref = cplx(0, 0.017);
   s.viscous = true;
   s.dt = dt;
-  s.seed = 7;
-  auto st = makeFlowStation(s);
-  st->setSection({rectangleSection(0.035, 0.076, 0.45 * 0.035, 0.05)}, s.flow.ref);
-  const double th0 = 10 * M_PI / 180, w = 2 * M_PI / T;
+  s.seed = seed;
+  return s;
+}
+
+// The largest |viscous sway force| over `steps` steps of forced roll theta_0 cos(2 pi t / T).
+double largestViscousSwayInForcedRoll(StationModel& st, double theta0, double T, double dt, int steps) {
+  const double w = 2 * M_PI / T;
   auto roll = [&](double t) {
     Kinematics k;
-    k.x(2) = th0 * std::cos(w * t), k.v(2) = -th0 * w * std::sin(w * t);
+    k.x(2) = theta0 * std::cos(w * t), k.v(2) = -theta0 * w * std::sin(w * t);
     return k;
   };
   double worst = 0;
-  for (int n = 0; n < 250; ++n) {
+  for (int n = 0; n < steps; ++n) {
     const double t = n * dt;
-    worst = std::max(worst, std::abs(st->loads(t, roll(t)).viscous(0)));
+    worst = std::max(worst, std::abs(st.loads(t, roll(t)).viscous(0)));
     StepMotion m;
     m.dt = dt, m.start = roll(t), m.end = roll(t + dt);
-    st->advance(t, dt, m);
+    st.advance(t, dt, m);
   }
+  return worst;
+}
+
+}  // namespace
+
+// The default hull's bow planes (a thin deep section, 3.5 cm by 7.6 cm, under the ship's 2 cm surface
+// spacing) in forced roll, 10 deg at 1.71 s, with the random vortex method. The blobs' velocity sampled
+// at the surface nodes (before 2026-12-15) left a spurious flux at the waterline node: its potential
+// drifted from the body's, the top panels' slip grew every cycle and the viscous sway force with it,
+// 0.02 -> 22 N/m over these 250 steps (157 N/m at 300; the default hull's viscous decay diverged). With
+// the kinematic condition from the total stream function it stays at the flow's own scale, measured
+// 0.051 N/m (0.067 with ae1b9c9's bound on a merged blob's strength); rho (omega theta_0 T)^2 T =
+// 0.18 N/m. Bound 1 N/m.
+TEST(FlowStation, ViscousThinSectionsWaterlineSlipStaysBounded) {
+  const double T = 1.71, dt = 0.01;
+  auto st = makeFlowStation(shipTankViscousSpec(T, dt, 7));
+  st->setSection({rectangleSection(0.035, 0.076, 0.45 * 0.035, 0.05)}, cplx(0, 0.017));
+  const double worst = largestViscousSwayInForcedRoll(*st, 10 * M_PI / 180, T, dt, 250);
   fmt::print("thin section, 250 steps of forced roll: largest viscous sway force {:.4f} N/m, {} blobs\n", worst, st->blobCount());
   EXPECT_GT(st->blobCount(), 1000u);  // it is viscous
   EXPECT_LT(worst, 1.0);
@@ -574,7 +592,7 @@ TEST(FlowStation, ViscousThinSectionsWaterlineSlipStaysBounded) {
 // rho (omega theta_0 r_tip)^2 r_tip = 0.18 N/m; no merging gave 0.51 N/m to 8 s.
 TEST(FlowStation, ViscousStemPlaneStaysBoundedWithTheMergedStrengthBounded) {
   EXPECT_EQ(StationSpec{}.merge_max_re, vortex::StationVortices::kDefaultMergeMaxReynolds);
-  const double T = 1.71, lam = 9.81 * T * T / (2 * M_PI), dt = 0.01, depth = 0.065;
+  const double T = 1.71, dt = 0.01, depth = 0.065;
   // Half-width at depth fractions 0, 0.062, ... 1 of the draft (the default hull's section there).
   const double zf[] = {0, 0.062, 0.153, 0.256, 0.365, 0.475, 0.583, 0.683, 0.774, 0.852, 0.916, 0.962, 0.990, 1};
   const double hw[] = {1.784e-3, 1.767e-3, 1.716e-3, 1.633e-3, 1.520e-3, 1.381e-3, 1.219e-3,
@@ -585,35 +603,9 @@ TEST(FlowStation, ViscousStemPlaneStaysBoundedWithTheMergedStrengthBounded) {
   for (int k = n - 1; k >= 0; --k) c.points.push_back(Vec2(hw[k], -zf[k] * depth));  // keel to waterline, +y side
   c.points.push_back(Vec2(hw[0], 0.13)), c.points.push_back(Vec2(-hw[0], 0.13));
   for (int k = 0; k < n - 1; ++k) c.points.push_back(Vec2(-hw[k], -zf[k] * depth));
-  StationSpec s;
-  s.flow.domain.depth = std::max(lam / 2, 1.2);
-  s.flow.domain.half_length = 0.2 + 5 * lam;
-  s.flow.domain.body_panels = 80;
-  s.flow.domain.fs_dx = lam / 20;
-  s.flow.domain.fs_dx_near = 0.02;
-  s.flow.domain.fs_growth = 1.15;
-  s.flow.domain.closure_dx_max = lam / 8;
-  s.flow.beach = {2 * lam, 2 * M_PI / T};
-  s.flow.ref = cplx(0, 0.017);
-  s.viscous = true;
-  s.dt = dt;
-  s.seed = 21;
-  auto st = makeFlowStation(s);
-  st->setSection({c}, s.flow.ref);
-  const double th0 = 9 * M_PI / 180, w = 2 * M_PI / T;
-  auto roll = [&](double t) {
-    Kinematics k;
-    k.x(2) = th0 * std::cos(w * t), k.v(2) = -th0 * w * std::sin(w * t);
-    return k;
-  };
-  double worst = 0;
-  for (int k = 0; k < 700; ++k) {
-    const double t = k * dt;
-    worst = std::max(worst, std::abs(st->loads(t, roll(t)).viscous(0)));
-    StepMotion m;
-    m.dt = dt, m.start = roll(t), m.end = roll(t + dt);
-    st->advance(t, dt, m);
-  }
+  auto st = makeFlowStation(shipTankViscousSpec(T, dt, 21));
+  st->setSection({c}, cplx(0, 0.017));
+  const double worst = largestViscousSwayInForcedRoll(*st, 9 * M_PI / 180, T, dt, 700);
   fmt::print("stem plane, 700 steps of forced roll: largest viscous sway force {:.4f} N/m, {} blobs\n", worst, st->blobCount());
   EXPECT_GT(st->blobCount(), 1000u);
   EXPECT_LT(worst, 2.0);  // unbounded merging: 52.7 N/m
