@@ -15,6 +15,7 @@
 
 #include "solver/cases/hull_input.hpp"
 #include "solver/geometry/bilge_keel.hpp"
+#include "solver/section/vortex/population.hpp"
 #include "solver/cases/params.hpp"
 #include "solver/cases/run_snapshot.hpp"
 #include "solver/cases/runner.hpp"
@@ -88,7 +89,7 @@ struct ShipCase {
   bool deformation_rate = true;    // flow stations: the deforming section's d V_n / dt in phi_t
   int merge_every = 5, merge_levels = 6;  // viscous stations: population control (flow_station.hpp)
   double merge_from = 6, merge_cell = 1, merge_near_cell = 0.0625;  // in cores
-  double merge_max_re = 300;  // the strongest merged blob, |Gamma| / nu (StationVortices::kDefaultMergeMaxReynolds)
+  double merge_max_re = section::vortex::kDefaultMergeMaxReynolds;  // the strongest merged blob, |Gamma| / nu
   std::string wall_layer = "blobs";  // viscous stations: blobs | sheets (flow_station.hpp)
   bool boundary_reuse = false;       // flow stations: known-value map (zero speed) or fixed block (speed)
   bool added_mass = true;  // quasi-static stations: infinite-frequency added mass of the calm section

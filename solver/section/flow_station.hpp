@@ -32,6 +32,7 @@
 
 #include "solver/section/section_flow.hpp"
 #include "solver/section/station_model.hpp"
+#include "solver/section/vortex/population.hpp"
 
 namespace ssfsrvm::section {
 
@@ -61,7 +62,7 @@ struct StationSpec {
   int merge_every = 5, merge_levels = 6;
   double merge_from = 6, merge_cell = 1, merge_near_cell = 0.0625;
   // No merged blob above this |Gamma| / nu (StationVortices::kDefaultMergeMaxReynolds, the study's).
-  double merge_max_re = 300;
+  double merge_max_re = vortex::kDefaultMergeMaxReynolds;
   // The viscous station's wall layer (StationVortices::setWallLayer): "blobs" (the created row one core
   // off the wall) or "sheets" (Chorin's vortex sheets, vortex/wall_sheets.hpp; thickness
   // StationVortices::kDefaultSheetThicknessWalks sqrt(2 nu dt)). Any other value: InputError.

@@ -56,4 +56,9 @@ struct MergeCells {
 };
 double mergeCellSide(double d, const MergeCells& c);
 
+// The strongest blob a viscous station's merge may make, as a blob Reynolds number |Gamma| / nu
+// (StationVortices::kDefaultMergeMaxReynolds, StationSpec and the case file's numerics.merge_max_re
+// default to it; the study in bench/README.md "Population control").
+inline constexpr double kDefaultMergeMaxReynolds = 300;
+
 }  // namespace ssfsrvm::section::vortex

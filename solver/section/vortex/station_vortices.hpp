@@ -61,6 +61,7 @@
 #include "solver/common/checkpoint.hpp"
 #include "solver/section/external_field.hpp"
 #include "solver/section/section_flow.hpp"
+#include "solver/section/vortex/population.hpp"
 #include "solver/section/vortex/random_walk.hpp"
 #include "solver/section/vortex/wall_sheets.hpp"
 
@@ -93,7 +94,7 @@ public:
   // a thin section's wake into a few blobs of a core each (|Gamma| / nu ~ 5000 at the default hull's
   // stem) and the noise they walk with feeds the creation until the plane blows up; 300 from the
   // study in bench/README.md "Population control" (the stem plane bounded, Ikeda A within its scatter).
-  static constexpr double kDefaultMergeMaxReynolds = 300;
+  static constexpr double kDefaultMergeMaxReynolds = vortex::kDefaultMergeMaxReynolds;
   // For programs that compare controls on whole runs (bench_roll_cycle): the levels and wall-layer
   // cell given to stations constructed afterwards. Not for use while stations are being built.
   static void setPopulationDefaults(int levels, double near_cell_cores);

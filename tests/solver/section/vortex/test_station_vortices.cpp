@@ -199,8 +199,9 @@ TEST(StationVortices, ModeVelocityIsTheGradientOfTheModePotential) {
 // removed to round-off, with the earlier control (fixed 1-core cells beyond 6 cores) and with the
 // default one (0.0625-core cells in the wall layer, cells doubling with the distance beyond); and the
 // default holds fewer blobs than the earlier control, which does not reach the wall layer, where
-// the blobs accumulate (measured here 884 against 1547 after 2 periods; bench_population at 120
-// panels and 120 steps per period: 6 300-6 700 against 14 800 after 3).
+// the blobs accumulate (measured here 927 against 1 554 after 3 periods; bench_population at 120
+// panels and 120 steps per period: 6 300-6 700 against 14 800 after 3). The bound on a merged blob's
+// strength (kDefaultMergeMaxReynolds) keeps strong cells apart: 1 297 here, still under the earlier control.
 TEST(StationVortices, PopulationControlKeepsKelvinAndBoundsTheWallLayer) {
   constexpr double kUnbounded = std::numeric_limits<double>::infinity();
   auto run = [](int levels, double near, double max_re) {
